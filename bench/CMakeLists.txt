@@ -1,0 +1,20 @@
+find_package(benchmark REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/PardynWarnings.cmake)
+
+# Every bench/*_bench.cpp is a Google Benchmark program; every bench/*_instructions.cpp a
+# plain program that scripts/instructions.sh runs under callgrind.
+file(GLOB _bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${_bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE pardyn::pardyn benchmark::benchmark)
+  target_compile_options(${name} PRIVATE -O2)
+endforeach()
+file(GLOB _instr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_instructions.cpp)
+foreach(src ${_instr_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE pardyn::pardyn)
+  target_compile_options(${name} PRIVATE -O2)
+  pardyn_strict_flags(${name})
+endforeach()

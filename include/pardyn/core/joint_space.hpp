@@ -1,0 +1,106 @@
+#pragma once
+// Generic joint-space terms of any robot family. A family's traits type provides
+//   Scalar, kDof, Model, Options, JointVector, Configuration,
+//   static Status configure(const Model&, const JointVector& q, Configuration&, const Options&);
+//   static void efforts(const Model&, const Configuration&, const JointVector& qd,
+//                       const JointVector& qdd, const Options&, JointVector& tau);
+// where efforts() is the inverse dynamics at a configured pose: tau = M(q) qdd + h(q, qd).
+// Everything below follows from that: M by unit accelerations, h and the gravity terms
+// by zero accelerations / rates, forward dynamics by a Cholesky solve.
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "pardyn/core/math.hpp"
+#include "pardyn/core/status.hpp"
+
+namespace pardyn {
+
+template <class Traits>
+using JointMatrix = Eigen::Matrix<typename Traits::Scalar, Traits::kDof, Traits::kDof>;
+
+// M(q) of a configured pose.
+template <class Traits>
+void mass_matrix(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
+                 const typename Traits::Options& opt, JointMatrix<Traits>& M) noexcept {
+  using V = typename Traits::JointVector;
+  const V zero = V::Zero();
+  V g, col;
+  Traits::efforts(model, cfg, zero, zero, opt, g);
+  for (int j = 0; j < Traits::kDof; ++j) {
+    Traits::efforts(model, cfg, zero, V::Unit(j), opt, col);
+    M.col(j) = col - g;
+  }
+  M = (M + M.transpose()).eval() / typename Traits::Scalar(2);  // symmetric by construction; remove rounding
+}
+
+template <class Traits>
+Status configure_checked(const typename Traits::Model& model, const typename Traits::JointVector& q,
+                         typename Traits::Configuration& cfg, const typename Traits::Options& opt) noexcept {
+  if (!detail::all_finite(q)) return Status::NonFiniteInput;
+  return Traits::configure(model, q, cfg, opt);
+}
+
+template <class Traits>
+Status mass_matrix(const typename Traits::Model& model, const typename Traits::JointVector& q,
+                   JointMatrix<Traits>& M, const typename Traits::Options& opt = {}) noexcept {
+  typename Traits::Configuration cfg;
+  const Status st = configure_checked<Traits>(model, q, cfg, opt);
+  if (!ok(st)) { M.setZero(); return st; }
+  mass_matrix<Traits>(model, cfg, opt, M);
+  return Status::Ok;
+}
+
+// h(q, qd): Coriolis, centrifugal and gravity torques.
+template <class Traits>
+Status bias(const typename Traits::Model& model, const typename Traits::JointVector& q,
+            const typename Traits::JointVector& qd, typename Traits::JointVector& h,
+            const typename Traits::Options& opt = {}) noexcept {
+  typename Traits::Configuration cfg;
+  Status st = configure_checked<Traits>(model, q, cfg, opt);
+  if (ok(st) && !detail::all_finite(qd)) st = Status::NonFiniteInput;
+  if (!ok(st)) { h.setZero(); return st; }
+  Traits::efforts(model, cfg, qd, Traits::JointVector::Zero(), opt, h);
+  return Status::Ok;
+}
+
+template <class Traits>
+Status gravity_torques(const typename Traits::Model& model, const typename Traits::JointVector& q,
+                       typename Traits::JointVector& tau_g, const typename Traits::Options& opt = {}) noexcept {
+  return bias<Traits>(model, q, Traits::JointVector::Zero(), tau_g, opt);
+}
+
+// tau = M qdd + h from a joint state.
+template <class Traits>
+Status inverse_dynamics_joint(const typename Traits::Model& model, const typename Traits::JointVector& q,
+                              const typename Traits::JointVector& qd, const typename Traits::JointVector& qdd,
+                              typename Traits::JointVector& tau, const typename Traits::Options& opt = {}) noexcept {
+  typename Traits::Configuration cfg;
+  Status st = configure_checked<Traits>(model, q, cfg, opt);
+  if (ok(st) && !(detail::all_finite(qd) && detail::all_finite(qdd))) st = Status::NonFiniteInput;
+  if (!ok(st)) { tau.setZero(); return st; }
+  Traits::efforts(model, cfg, qd, qdd, opt, tau);
+  return Status::Ok;
+}
+
+// qdd = M^-1 (tau - h). Singular when M is not numerically positive definite.
+template <class Traits>
+Status forward_dynamics(const typename Traits::Model& model, const typename Traits::JointVector& q,
+                        const typename Traits::JointVector& qd, const typename Traits::JointVector& tau,
+                        typename Traits::JointVector& qdd, const typename Traits::Options& opt = {}) noexcept {
+  using V = typename Traits::JointVector;
+  typename Traits::Configuration cfg;
+  Status st = configure_checked<Traits>(model, q, cfg, opt);
+  if (ok(st) && !(detail::all_finite(qd) && detail::all_finite(tau))) st = Status::NonFiniteInput;
+  if (!ok(st)) { qdd.setZero(); return st; }
+  JointMatrix<Traits> M;
+  mass_matrix<Traits>(model, cfg, opt, M);
+  V h;
+  Traits::efforts(model, cfg, qd, V::Zero(), opt, h);
+  const Eigen::LLT<JointMatrix<Traits>> llt(M);
+  if (llt.info() != Eigen::Success) { qdd.setZero(); return Status::Singular; }
+  qdd = llt.solve(tau - h);
+  if (!detail::all_finite(qdd)) { qdd.setZero(); return Status::Singular; }
+  return Status::Ok;
+}
+
+}  // namespace pardyn

@@ -1,0 +1,55 @@
+#pragma once
+// Fixed-size linear solves with an explicit conditioning test, so that a kernel can
+// report Status::Singular instead of dividing by a vanishing pivot.
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "pardyn/core/math.hpp"
+#include "pardyn/core/status.hpp"
+
+namespace pardyn {
+namespace detail {
+
+// Inverse of a 3x3 matrix by cofactors. `scaled_det` is det(A) divided by the product of
+// the column norms (|.| <= 1, Hadamard), the scale-free volume used as a singularity
+// measure; the solve is refused below `min_scaled_det`.
+template <class S>
+Status inverse3(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det) noexcept {
+  Mat3<S> cof;
+  cof.col(0) = A.col(1).cross(A.col(2));
+  cof.col(1) = A.col(2).cross(A.col(0));
+  cof.col(2) = A.col(0).cross(A.col(1));
+  const S det = A.col(0).dot(cof.col(0));
+  const S norms = A.col(0).norm() * A.col(1).norm() * A.col(2).norm();
+  scaled_det = norms > S(0) ? det / norms : S(0);
+  if (!(abs_value(scaled_det) >= min_scaled_det) || !(abs_value(det) > S(0))) {
+    inv.setZero();
+    return Status::Singular;
+  }
+  inv = cof.transpose() / det;  // rows of the inverse are the cofactor columns / det
+  return Status::Ok;
+}
+
+// General fixed-size solve A x = b by LU with partial pivoting (no heap for fixed N).
+// The reciprocal pivot ratio min|u_ii| / max|u_ii| is the conditioning test.
+template <class S, int N, int M>
+Status lu_solve(const Eigen::Matrix<S, N, N>& A, const Eigen::Matrix<S, N, M>& b, const S& min_pivot_ratio,
+                Eigen::Matrix<S, N, M>& x) noexcept {
+  const Eigen::PartialPivLU<Eigen::Matrix<S, N, N>> lu(A);
+  const auto& U = lu.matrixLU();
+  S lo = abs_value(U(0, 0)), hi = lo;
+  for (int i = 1; i < N; ++i) {
+    const S v = abs_value(U(i, i));
+    if (v < lo) lo = v;
+    if (v > hi) hi = v;
+  }
+  if (!(hi > S(0)) || !(lo >= min_pivot_ratio * hi)) {
+    x.setZero();
+    return Status::Singular;
+  }
+  x = lu.solve(b);
+  return Status::Ok;
+}
+
+}  // namespace detail
+}  // namespace pardyn

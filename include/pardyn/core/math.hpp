@@ -1,0 +1,37 @@
+#pragma once
+// Small fixed-size helpers shared by every robot family. Generic in the scalar: the
+// functions below use unqualified calls after `using std::...` so that autodiff scalars
+// are found by argument-dependent lookup.
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+#include <cmath>
+
+namespace pardyn {
+
+template <class S> using Vec3 = Eigen::Matrix<S, 3, 1>;
+template <class S> using Mat3 = Eigen::Matrix<S, 3, 3>;
+
+namespace detail {
+
+// True when every coefficient is finite. Works for any Eigen scalar (NaN != NaN, and
+// inf - inf is NaN). Meaningless under -ffast-math, which pardyn does not support.
+template <class Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& v) noexcept {
+  return ((v.derived() - v.derived()).array() == (v.derived() - v.derived()).array()).all();
+}
+
+template <class S> bool is_finite(const S& x) noexcept { return (x - x) == (x - x); }
+
+template <class S> S abs_value(const S& x) noexcept { using std::abs; return abs(x); }
+
+template <class S> S square(const S& x) noexcept { return x * x; }
+
+// Skew-symmetric cross-product matrix: skew(a) * b == a.cross(b).
+template <class S> Mat3<S> skew(const Vec3<S>& a) noexcept {
+  Mat3<S> m;
+  m << S(0), -a.z(), a.y(), a.z(), S(0), -a.x(), -a.y(), a.x(), S(0);
+  return m;
+}
+
+}  // namespace detail
+}  // namespace pardyn

@@ -1,0 +1,98 @@
+#pragma once
+// Delta inverse dynamics entry points and the traits that plug the Delta into the generic
+// joint-space kernels (core/joint_space.hpp).
+#include "pardyn/core/joint_space.hpp"
+#include "pardyn/delta/lagrange.hpp"
+#include "pardyn/delta/newton_euler.hpp"
+#include "pardyn/delta/virtual_work.hpp"
+
+namespace pardyn {
+namespace delta {
+
+template <class S>
+struct DynamicsOptions {
+  ForearmModel<S> forearm = ForearmModel<S>::complete();
+  Method method = Method::Lagrange;
+  Tolerances<S> tol = {};
+};
+
+template <class S>
+void efforts(const DeltaModel<S>& m, const DeltaMotion<S>& mo, const DynamicsOptions<S>& opt, Vec3<S>& tau) noexcept {
+  switch (opt.method) {
+    case Method::Lagrange: lagrange(m, mo, opt.forearm, tau); return;
+    case Method::VirtualWork: virtual_work(m, mo, opt.forearm, tau); return;
+    case Method::NewtonEuler: newton_euler(m, mo, opt.forearm, tau); return;
+  }
+  tau.setZero();
+}
+
+// Actuator torques for a platform state (p, pd, pdd).
+template <class S>
+Status inverse_dynamics(const DeltaModel<S>& m, const Vec3<S>& p, const Vec3<S>& pd, const Vec3<S>& pdd,
+                        Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
+  if (!opt.forearm.valid()) { tau.setZero(); return Status::InvalidParameters; }
+  DeltaMotion<S> mo;
+  const Status st = motion_from_platform(m, p, pd, pdd, mo, opt.tol);
+  if (!ok(st)) { tau.setZero(); return st; }
+  efforts(m, mo, opt, tau);
+  return Status::Ok;
+}
+
+// Traits for the generic joint-space kernels: configuration = forward kinematics + factors.
+template <class S>
+struct DeltaTraits {
+  using Scalar = S;
+  static constexpr int kDof = 3;
+  using Model = DeltaModel<S>;
+  using Options = DynamicsOptions<S>;
+  using JointVector = Vec3<S>;
+  using Configuration = DeltaPose<S>;
+
+  static Status configure(const Model& m, const JointVector& theta, Configuration& pose, const Options& opt) noexcept {
+    if (!opt.forearm.valid()) return Status::InvalidParameters;
+    Status st = forward_kinematics(m, theta, pose);
+    if (ok(st)) st = factorize(m, pose, opt.tol);
+    return st;
+  }
+
+  static void efforts(const Model& m, const Configuration& pose, const JointVector& thetad,
+                      const JointVector& thetadd, const Options& opt, JointVector& tau) noexcept {
+    DeltaMotion<S> mo;
+    mo.pose = pose;
+    mo.thetad = thetad;
+    mo.thetadd = thetadd;
+    platform_velocity(pose, thetad, mo.pd);
+    platform_acceleration(pose, mo.pd, thetad, thetadd, mo.pdd);
+    body_motion(m, mo);
+    delta::efforts(m, mo, opt, tau);
+  }
+};
+
+// Convenience wrappers with the Delta's types spelled out.
+template <class S>
+Status inverse_dynamics_joint(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
+                              const Vec3<S>& thetadd, Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
+  return pardyn::inverse_dynamics_joint<DeltaTraits<S>>(m, theta, thetad, thetadd, tau, opt);
+}
+template <class S>
+Status mass_matrix(const DeltaModel<S>& m, const Vec3<S>& theta, Mat3<S>& M, const DynamicsOptions<S>& opt = {}) noexcept {
+  return pardyn::mass_matrix<DeltaTraits<S>>(m, theta, M, opt);
+}
+template <class S>
+Status bias(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad, Vec3<S>& h,
+            const DynamicsOptions<S>& opt = {}) noexcept {
+  return pardyn::bias<DeltaTraits<S>>(m, theta, thetad, h, opt);
+}
+template <class S>
+Status gravity_torques(const DeltaModel<S>& m, const Vec3<S>& theta, Vec3<S>& tau_g,
+                       const DynamicsOptions<S>& opt = {}) noexcept {
+  return pardyn::gravity_torques<DeltaTraits<S>>(m, theta, tau_g, opt);
+}
+template <class S>
+Status forward_dynamics(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad, const Vec3<S>& tau,
+                        Vec3<S>& thetadd, const DynamicsOptions<S>& opt = {}) noexcept {
+  return pardyn::forward_dynamics<DeltaTraits<S>>(m, theta, thetad, tau, thetadd, opt);
+}
+
+}  // namespace delta
+}  // namespace pardyn

@@ -1,0 +1,282 @@
+#pragma once
+// Delta position, velocity and acceleration analysis in closed form (Brinker et al. 2015,
+// Sec. III; derivations in docs/delta.md). Leg i closes through |P_i - E_i| = l with
+// P_i = p + r e_i and E_i = A_i + L (cos th e_i - sin th z).
+#include <cmath>
+
+#include "pardyn/core/linear_solve.hpp"
+#include "pardyn/delta/params.hpp"
+
+namespace pardyn {
+namespace delta {
+
+// Thresholds below which a configuration is reported Singular.
+template <class S>
+struct Tolerances {
+  S min_serial = S(1e-4);    // |cos| of the angle between forearm and elbow path (0: serial singularity)
+  S min_parallel = S(1e-4);  // |det| of the three unit forearm directions (0: parallel singularity)
+};
+
+// Position-level quantities of one leg.
+template <class S>
+struct LegPose {
+  S cos_theta = S(1), sin_theta = S(0);
+  Vec3<S> arm = Vec3<S>::Zero();      // E_i - A_i
+  Vec3<S> tangent = Vec3<S>::Zero();  // dE_i/dtheta_i = u_i x (E_i - A_i)
+  Vec3<S> rod = Vec3<S>::Zero();      // n_i = P_i - E_i, |n_i| = l
+  S lever = S(0);                     // d_i = n_i . tangent_i, > 0 on the elbow-out branch
+};
+
+// A configuration: platform position, joint angles and the per-leg vectors.
+template <class S>
+struct DeltaPose {
+  Vec3<S> p = Vec3<S>::Zero();
+  Vec3<S> theta = Vec3<S>::Zero();
+  LegPose<S> legs[3];
+  Mat3<S> rods_inv = Mat3<S>::Zero();  // inverse of N = [n_0 n_1 n_2] (filled by factorize)
+  S serial_measure = S(0);             // min_i |n_i . t_i| / (|n_i| |t_i|), in [0, 1]
+  S parallel_measure = S(0);           // |det N| / prod |n_i|, in [0, 1]
+};
+
+// Velocities and accelerations of every body (Brinker Sec. III.B-C).
+template <class S>
+struct DeltaMotion {
+  DeltaPose<S> pose;
+  Vec3<S> pd = Vec3<S>::Zero(), pdd = Vec3<S>::Zero();
+  Vec3<S> thetad = Vec3<S>::Zero(), thetadd = Vec3<S>::Zero();
+  Vec3<S> elbow_vel[3], elbow_acc[3];      // v_E, a_E
+  Vec3<S> forearm_omega[3], forearm_alpha[3];  // forearm angular velocity / acceleration (normal to the rod)
+};
+
+namespace detail {
+
+template <class S>
+void zero_pose(DeltaPose<S>& pose) noexcept { pose = DeltaPose<S>(); }
+
+// Fills the leg vectors for a known angle (cos, sin) and platform position.
+template <class S>
+void fill_leg(const DeltaModel<S>& m, int i, const Vec3<S>& p, const S& c, const S& s, LegPose<S>& leg) noexcept {
+  const auto& q = m.params();
+  const Vec3<S>& e = m.e(i);
+  leg.cos_theta = c;
+  leg.sin_theta = s;
+  leg.arm = q.L * Vec3<S>(c * e.x(), c * e.y(), -s);
+  leg.tangent = q.L * Vec3<S>(-s * e.x(), -s * e.y(), -c);
+  leg.rod = p + (q.r - q.R) * e - leg.arm;
+  leg.lever = leg.rod.dot(leg.tangent);
+}
+
+// Serial measure of the whole pose; sets the field and returns it.
+template <class S>
+S serial_measure(const DeltaModel<S>& m, DeltaPose<S>& pose) noexcept {
+  const auto& q = m.params();
+  S lo = S(1);
+  for (int i = 0; i < 3; ++i) {
+    const S v = pardyn::detail::abs_value(pose.legs[i].lever) / (q.l * q.L);
+    if (v < lo) lo = v;
+  }
+  pose.serial_measure = lo;
+  return lo;
+}
+
+}  // namespace detail
+
+// Inverse kinematics on the elbow-out branch (CONVENTIONS: theta = -atan2(c, a) -
+// acos(K / sqrt(a^2 + c^2)) in leg coordinates), computed without acos: with
+// D = sqrt(a^2 + c^2 - K^2), cos th = (a K - c D) / rho^2, sin th = -(c K + a D) / rho^2.
+template <class S>
+Status inverse_kinematics(const DeltaModel<S>& m, const Vec3<S>& p, DeltaPose<S>& pose) noexcept {
+  using std::atan2;
+  using std::sqrt;
+  if (!pardyn::detail::all_finite(p)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
+  const auto& q = m.params();
+  const S k0 = (q.L * q.L - q.l * q.l) / (S(2) * q.L);
+  for (int i = 0; i < 3; ++i) {
+    const Vec3<S> v = p + (q.r - q.R) * m.e(i);
+    const S a = v.x() * m.e(i).x() + v.y() * m.e(i).y();
+    const S b = v.x() * m.u(i).x() + v.y() * m.u(i).y();
+    const S c = v.z();
+    const S rho2 = a * a + c * c;
+    const S K = (rho2 + b * b) / (S(2) * q.L) + k0;
+    const S disc = rho2 - K * K;
+    if (!(disc >= S(0)) || !(rho2 > S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
+    const S D = sqrt(disc);
+    const S ct = (a * K - c * D) / rho2, st = -(c * K + a * D) / rho2;
+    pose.theta(i) = atan2(st, ct);
+    detail::fill_leg(m, i, p, ct, st, pose.legs[i]);
+  }
+  pose.p = p;
+  return Status::Ok;
+}
+
+// Joint angles only.
+template <class S>
+Status inverse_kinematics(const DeltaModel<S>& m, const Vec3<S>& p, Vec3<S>& theta) noexcept {
+  DeltaPose<S> pose;
+  const Status st = inverse_kinematics(m, p, pose);
+  theta = pose.theta;
+  return st;
+}
+
+// Forward kinematics: the platform point lies on three spheres of radius l about
+// C_i = E_i - r e_i. Their centres' circumcentre X and the plane normal nrm give
+// p = X -+ sqrt(l^2 - |X - C_0|^2) nrm/|nrm|; the root below the base plane is taken.
+template <class S>
+Status forward_kinematics(const DeltaModel<S>& m, const Vec3<S>& theta, DeltaPose<S>& pose) noexcept {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  if (!pardyn::detail::all_finite(theta)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
+  const auto& q = m.params();
+  Vec3<S> C[3];
+  S ct[3], st[3];
+  for (int i = 0; i < 3; ++i) {
+    ct[i] = cos(theta(i));
+    st[i] = sin(theta(i));
+    C[i] = (q.R - q.r + q.L * ct[i]) * m.e(i) + Vec3<S>(S(0), S(0), -q.L * st[i]);
+  }
+  const Vec3<S> a = C[1] - C[0], b = C[2] - C[0];
+  const Vec3<S> nrm = a.cross(b);
+  const S n2 = nrm.squaredNorm();
+  const S scale = a.squaredNorm() * b.squaredNorm();
+  if (!(n2 > S(1e-12) * scale) || !(scale > S(0))) { detail::zero_pose(pose); return Status::Singular; }
+  const Vec3<S> X_rel = (a.squaredNorm() * b - b.squaredNorm() * a).cross(nrm) / (S(2) * n2);
+  const S h2 = q.l * q.l - X_rel.squaredNorm();
+  if (!(h2 >= S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
+  const S mu = sqrt(h2 / n2);
+  const Vec3<S> p = C[0] + X_rel - (nrm.z() >= S(0) ? mu : -mu) * nrm;
+  for (int i = 0; i < 3; ++i) detail::fill_leg(m, i, p, ct[i], st[i], pose.legs[i]);
+  pose.p = p;
+  pose.theta = theta;
+  return Status::Ok;
+}
+
+template <class S>
+Status forward_kinematics(const DeltaModel<S>& m, const Vec3<S>& theta, Vec3<S>& p) noexcept {
+  DeltaPose<S> pose;
+  const Status st = forward_kinematics(m, theta, pose);
+  p = pose.p;
+  return st;
+}
+
+// Singularity measures of a pose and the inverse of N; Singular below the tolerances.
+template <class S>
+Status factorize(const DeltaModel<S>& m, DeltaPose<S>& pose, const Tolerances<S>& tol = {}) noexcept {
+  Mat3<S> N;
+  for (int i = 0; i < 3; ++i) N.col(i) = pose.legs[i].rod;
+  const Status par = pardyn::detail::inverse3(N, tol.min_parallel, pose.rods_inv, pose.parallel_measure);
+  pose.parallel_measure = pardyn::detail::abs_value(pose.parallel_measure);
+  if (detail::serial_measure(m, pose) < tol.min_serial) return Status::Singular;
+  return par;
+}
+
+// Jacobian J = dp/dtheta = N^-T diag(d) (from n_i . (pd - t_i thetad_i) = 0).
+template <class S>
+void jacobian(const DeltaPose<S>& pose, Mat3<S>& J) noexcept {
+  for (int i = 0; i < 3; ++i) J.col(i) = pose.rods_inv.row(i).transpose() * pose.legs[i].lever;
+}
+
+template <class S>
+Status jacobian(const DeltaModel<S>& m, const Vec3<S>& p, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
+  DeltaPose<S> pose;
+  Status st = inverse_kinematics(m, p, pose);
+  if (ok(st)) st = factorize(m, pose, tol);
+  if (!ok(st)) { J.setZero(); return st; }
+  jacobian(pose, J);
+  return Status::Ok;
+}
+
+// Joint rates from a platform velocity: thetad_i = n_i . pd / d_i.
+template <class S>
+void joint_velocity(const DeltaPose<S>& pose, const Vec3<S>& pd, Vec3<S>& thetad) noexcept {
+  for (int i = 0; i < 3; ++i) thetad(i) = pose.legs[i].rod.dot(pd) / pose.legs[i].lever;
+}
+
+// Platform velocity from joint rates: N^T pd = d o thetad.
+template <class S>
+void platform_velocity(const DeltaPose<S>& pose, const Vec3<S>& thetad, Vec3<S>& pd) noexcept {
+  Vec3<S> rhs;
+  for (int i = 0; i < 3; ++i) rhs(i) = pose.legs[i].lever * thetad(i);
+  pd = pose.rods_inv.transpose() * rhs;
+}
+
+// The velocity-product term of leg i's second-order closure: with w = pd - t thetad,
+// n . pdd - d thetadd = -(|w|^2 + thetad^2 n . (E - A)).
+template <class S>
+S closure_bias(const LegPose<S>& leg, const Vec3<S>& pd, const S& thetad) noexcept {
+  const Vec3<S> w = pd - leg.tangent * thetad;
+  return -(w.squaredNorm() + thetad * thetad * leg.rod.dot(leg.arm));
+}
+
+template <class S>
+void joint_acceleration(const DeltaPose<S>& pose, const Vec3<S>& pd, const Vec3<S>& pdd, const Vec3<S>& thetad,
+                        Vec3<S>& thetadd) noexcept {
+  for (int i = 0; i < 3; ++i) {
+    const LegPose<S>& leg = pose.legs[i];
+    thetadd(i) = (leg.rod.dot(pdd) - closure_bias(leg, pd, thetad(i))) / leg.lever;
+  }
+}
+
+template <class S>
+void platform_acceleration(const DeltaPose<S>& pose, const Vec3<S>& pd, const Vec3<S>& thetad,
+                           const Vec3<S>& thetadd, Vec3<S>& pdd) noexcept {
+  Vec3<S> rhs;
+  for (int i = 0; i < 3; ++i) rhs(i) = pose.legs[i].lever * thetadd(i) + closure_bias(pose.legs[i], pd, thetad(i));
+  pdd = pose.rods_inv.transpose() * rhs;
+}
+
+// Elbow and forearm motion once pose, rates and accelerations are known.
+template <class S>
+void body_motion(const DeltaModel<S>& m, DeltaMotion<S>& mo) noexcept {
+  const S inv_l2 = S(1) / (m.params().l * m.params().l);
+  for (int i = 0; i < 3; ++i) {
+    const LegPose<S>& leg = mo.pose.legs[i];
+    const S td = mo.thetad(i);
+    mo.elbow_vel[i] = leg.tangent * td;
+    mo.elbow_acc[i] = leg.tangent * mo.thetadd(i) - leg.arm * (td * td);
+    mo.forearm_omega[i] = leg.rod.cross(mo.pd - mo.elbow_vel[i]) * inv_l2;
+    mo.forearm_alpha[i] = leg.rod.cross(mo.pdd - mo.elbow_acc[i]) * inv_l2;
+  }
+}
+
+template <class S>
+bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept {
+  return pardyn::detail::all_finite(a) && pardyn::detail::all_finite(b) && pardyn::detail::all_finite(c);
+}
+
+// Full motion from a platform state (p, pd, pdd).
+template <class S>
+Status motion_from_platform(const DeltaModel<S>& m, const Vec3<S>& p, const Vec3<S>& pd, const Vec3<S>& pdd,
+                            DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+  mo = DeltaMotion<S>();
+  if (!finite_state(p, pd, pdd)) return Status::NonFiniteInput;
+  Status st = inverse_kinematics(m, p, mo.pose);
+  if (ok(st)) st = factorize(m, mo.pose, tol);
+  if (!ok(st)) { mo = DeltaMotion<S>(); return st; }
+  mo.pd = pd;
+  mo.pdd = pdd;
+  joint_velocity(mo.pose, pd, mo.thetad);
+  joint_acceleration(mo.pose, pd, pdd, mo.thetad, mo.thetadd);
+  body_motion(m, mo);
+  return Status::Ok;
+}
+
+// Full motion from a joint state (theta, thetad, thetadd).
+template <class S>
+Status motion_from_joints(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
+                          const Vec3<S>& thetadd, DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+  mo = DeltaMotion<S>();
+  if (!finite_state(theta, thetad, thetadd)) return Status::NonFiniteInput;
+  Status st = forward_kinematics(m, theta, mo.pose);
+  if (ok(st)) st = factorize(m, mo.pose, tol);
+  if (!ok(st)) { mo = DeltaMotion<S>(); return st; }
+  mo.thetad = thetad;
+  mo.thetadd = thetadd;
+  platform_velocity(mo.pose, thetad, mo.pd);
+  platform_acceleration(mo.pose, mo.pd, thetad, thetadd, mo.pdd);
+  body_motion(m, mo);
+  return Status::Ok;
+}
+
+}  // namespace delta
+}  // namespace pardyn

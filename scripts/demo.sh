@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Builds and runs the main demo: brinker2015 Delta torques along a pick-and-place move,
+# for each formulation and model. Installs what it needs first.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install_deps.sh core
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPARDYN_BUILD_EXAMPLES=ON >/dev/null
+cmake --build build --target delta_demo -j "$(nproc)" >/dev/null
+./build/examples/delta_demo "$@"
