@@ -47,6 +47,7 @@ pip_install() {
 CORE_APT=(g++ cmake ninja-build libeigen3-dev libgtest-dev libbenchmark-dev valgrind python3-pip)
 # Extra Debian packages other parts of the suite add here (firmware, fuzzing, ...).
 EXTRA_APT=()
+EXTRA_PIP=()
 [ -f "$(dirname "$0")/deps_extra.sh" ] && . "$(dirname "$0")/deps_extra.sh"
 
 if [ $want_core -eq 1 ]; then apt_install "${CORE_APT[@]}" ${EXTRA_APT[@]+"${EXTRA_APT[@]}"}; fi

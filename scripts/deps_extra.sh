@@ -1,0 +1,10 @@
+# Sourced by scripts/install_deps.sh: the Debian and PyPI packages that the whole suite
+# needs beyond the core build (firmware cross build and emulation, fuzzing, the outside
+# engines). Each entry says who needs it.
+EXTRA_APT+=(
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm  # firmware (docs/embedded.md)
+  clang libclang-rt-14-dev                                                                    # fuzzing and sanitizers (docs/robustness.md)
+)
+EXTRA_PIP+=(
+  pinocchio:pin mujoco:mujoco  # outside engines (docs/engines.md)
+)
