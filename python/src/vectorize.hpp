@@ -1,0 +1,160 @@
+#pragma once
+// Shared machinery of every family's bindings (docs/python.md, "Adding a robot family").
+//
+// vectorize<S>(name, inputs, outputs, kernel) turns a per-state C++ kernel into a NumPy
+// function: every input is one state of shape (D,) or a trajectory of shape (N, D) (all
+// inputs alike); the loop runs in C++ with the GIL released; the result has shape
+// outputs[j] for one state and (N, *outputs[j]) for a trajectory. A kernel is any callable
+//   pardyn::Status kernel(const S* const* in, S* const* out)
+// with in[k] the row of input k and out[j] the (row-major) block of output j. The first row
+// that fails (a kernel Status, a non-finite input or a non-finite result) stops the loop
+// and raises ValueError naming the function, the row, the problem and the row's values.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pardyn/core/status.hpp"
+
+namespace pardyn_py {
+namespace py = pybind11;
+
+template <class S>
+using Array = py::array_t<S, py::array::c_style | py::array::forcecast>;
+
+using Shape = std::vector<py::ssize_t>;
+
+// One named input and the width D of one of its states.
+struct Input {
+  const char* name;
+  py::handle value;
+  py::ssize_t width = 3;
+};
+
+inline std::string shape_string(const py::array& a) {
+  std::ostringstream s;
+  s << "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s << (i ? ", " : "") << a.shape(i);
+  s << (a.ndim() == 1 ? ",)" : ")");
+  return s.str();
+}
+
+// float32 when the first input is a float32 array, float64 otherwise (lists, ints, float64).
+inline bool wants_float32(py::handle first) {
+  return py::isinstance<py::array>(first) &&
+         py::reinterpret_borrow<py::array>(first).dtype().is(py::dtype::of<float>());
+}
+
+template <class S>
+Array<S> as_array(const char* fn, const Input& in) {
+  try {
+    return py::cast<Array<S>>(in.value);
+  } catch (const py::error_already_set&) {
+  } catch (const py::cast_error&) {
+  }
+  throw py::value_error(std::string(fn) + ": " + in.name + " must be an array of numbers");
+}
+
+template <class S>
+bool finite_row(const S* x, py::ssize_t n) {
+  for (py::ssize_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i])) return false;
+  return true;
+}
+
+template <class S, std::size_t K>
+std::string describe_row(const std::array<Input, K>& inputs, const std::array<const S*, K>& row) {
+  std::ostringstream s;
+  s.precision(6);
+  for (std::size_t k = 0; k < K; ++k) {
+    s << (k ? ", " : "") << inputs[k].name << " = [";
+    for (py::ssize_t i = 0; i < inputs[k].width; ++i) s << (i ? ", " : "") << row[k][i];
+    s << "]";
+  }
+  return s.str();
+}
+
+template <class S, std::size_t K, std::size_t M, class Kernel>
+py::object vectorize(const char* fn, const std::array<Input, K>& inputs, const std::array<Shape, M>& outputs,
+                     Kernel&& kernel) {
+  static_assert(K > 0 && M > 0, "a kernel needs inputs and outputs");
+  std::array<Array<S>, K> arr;
+  bool trajectory = false;
+  py::ssize_t n = 1;
+  for (std::size_t k = 0; k < K; ++k) {
+    arr[k] = as_array<S>(fn, inputs[k]);
+    const py::array& a = arr[k];
+    const py::ssize_t D = inputs[k].width;
+    const bool single = a.ndim() == 1 && a.shape(0) == D;
+    const bool many = a.ndim() == 2 && a.shape(1) == D;
+    if (!single && !many)
+      throw py::value_error(std::string(fn) + ": wrong shape: " + inputs[k].name + " must have shape (" +
+                            std::to_string(D) + ",) or (N, " + std::to_string(D) + "), got " + shape_string(a));
+    if (k == 0) {
+      trajectory = many;
+      n = many ? a.shape(0) : 1;
+    } else if (many != trajectory || (many && a.shape(0) != n)) {
+      throw py::value_error(std::string(fn) + ": wrong shape: " + inputs[k].name + " has shape " + shape_string(a) +
+                            " but " + inputs[0].name + " has shape " + shape_string(arr[0]));
+    }
+  }
+  std::array<Array<S>, M> out;
+  std::array<py::ssize_t, M> out_size;
+  for (std::size_t j = 0; j < M; ++j) {
+    Shape shape;
+    if (trajectory) shape.push_back(n);
+    py::ssize_t size = 1;
+    for (py::ssize_t d : outputs[j]) { shape.push_back(d); size *= d; }
+    out_size[j] = size;
+    out[j] = Array<S>(shape);
+  }
+
+  std::array<const S*, K> in_ptr;
+  std::array<S*, M> out_ptr;
+  for (std::size_t k = 0; k < K; ++k) in_ptr[k] = arr[k].data();
+  for (std::size_t j = 0; j < M; ++j) out_ptr[j] = out[j].mutable_data();
+  py::ssize_t bad_row = -1;
+  const char* problem = "";
+  {
+    py::gil_scoped_release release;
+    std::array<const S*, K> row;
+    std::array<S*, M> res;
+    for (py::ssize_t i = 0; i < n && bad_row < 0; ++i) {
+      bool finite = true;
+      for (std::size_t k = 0; k < K; ++k) {
+        row[k] = in_ptr[k] + i * inputs[k].width;
+        finite = finite && finite_row(row[k], inputs[k].width);
+      }
+      for (std::size_t j = 0; j < M; ++j) res[j] = out_ptr[j] + i * out_size[j];
+      if (!finite) { bad_row = i; problem = pardyn::to_string(pardyn::Status::NonFiniteInput); break; }
+      const pardyn::Status st = kernel(row.data(), res.data());
+      if (!pardyn::ok(st)) { bad_row = i; problem = pardyn::to_string(st); break; }
+      for (std::size_t j = 0; j < M; ++j)
+        if (!finite_row(res[j], out_size[j])) { bad_row = i; problem = "non-finite result"; break; }
+    }
+  }
+  if (bad_row >= 0) {
+    std::array<const S*, K> row;
+    for (std::size_t k = 0; k < K; ++k) row[k] = in_ptr[k] + bad_row * inputs[k].width;
+    std::string where = trajectory ? " at row " + std::to_string(bad_row) : std::string();
+    throw py::value_error(std::string(fn) + ": " + problem + where + " (" + describe_row<S, K>(inputs, row) + ")");
+  }
+  if (M == 1) return std::move(out[0]);
+  py::tuple t(M);
+  for (std::size_t j = 0; j < M; ++j) t[j] = std::move(out[j]);
+  return std::move(t);
+}
+
+// Runs body(S{}) with S = float for float32 input, double otherwise.
+template <class Body>
+py::object dispatch_scalar(py::handle first, Body&& body) {
+  if (wants_float32(first)) return body(float{});
+  return body(double{});
+}
+
+}  // namespace pardyn_py
