@@ -6,6 +6,6 @@ Every robot family is a class (``pardyn.Delta``, ...) whose methods take one sta
 from ._core import __version__  # the C++ version (include/pardyn/version.hpp)
 from ._core import Delta
 
+from . import trajectories
 
-
-__all__ = ["__version__", "Delta"]
+__all__ = ["__version__", "Delta", "trajectories"]

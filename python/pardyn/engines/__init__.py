@@ -1,0 +1,23 @@
+"""pardyn's robots modelled in outside engines, to check pardyn against them (docs/engines.md).
+
+- ``PinocchioDelta`` / ``build_pinocchio_model``: the Delta as a Pinocchio spanning tree with
+  its three loop closures; closed-loop inverse dynamics by RNEA and the closure solve.
+- ``to_mjcf``: the Delta as a MuJoCo model, loops closed by equality constraints.
+- ``tree_configuration``: the tree's coordinates (shared by both) for a platform position.
+
+Pinocchio is imported only when its model is asked for, so the MJCF export works without it.
+"""
+from ._spec import DeltaSpec, delta_spec
+from .mjcf import to_mjcf
+from .tree import ACTUATED, NQ, leg_index, tree_configuration
+
+__all__ = ["DeltaSpec", "delta_spec", "to_mjcf", "tree_configuration", "ACTUATED", "NQ", "leg_index",
+           "PinocchioDelta", "build_pinocchio_model"]
+
+
+def __getattr__(name):
+    if name in ("PinocchioDelta", "build_pinocchio_model"):
+        from . import pinocchio_delta
+        return {"PinocchioDelta": pinocchio_delta.PinocchioDelta,
+                "build_pinocchio_model": pinocchio_delta.build_model}[name]
+    raise AttributeError(name)
