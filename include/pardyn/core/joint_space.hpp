@@ -14,6 +14,19 @@
 #include "pardyn/core/status.hpp"
 
 namespace pardyn {
+namespace detail {
+
+// Finite inputs can still overflow (rates near the square root of the largest scalar, huge
+// parameters): a result that is not finite is zeroed and reported as NonFiniteInput
+// instead of being returned as Ok (docs/robustness.md).
+template <class Derived>
+Status finite_or_zero(Eigen::MatrixBase<Derived>& out) noexcept {
+  if (all_finite(out)) return Status::Ok;
+  out.setZero();
+  return Status::NonFiniteInput;
+}
+
+}  // namespace detail
 
 template <class Traits>
 using JointMatrix = Eigen::Matrix<typename Traits::Scalar, Traits::kDof, Traits::kDof>;
@@ -47,7 +60,7 @@ Status mass_matrix(const typename Traits::Model& model, const typename Traits::J
   const Status st = configure_checked<Traits>(model, q, cfg, opt);
   if (!ok(st)) { M.setZero(); return st; }
   mass_matrix<Traits>(model, cfg, opt, M);
-  return Status::Ok;
+  return detail::finite_or_zero(M);
 }
 
 // h(q, qd): Coriolis, centrifugal and gravity torques.
@@ -60,7 +73,7 @@ Status bias(const typename Traits::Model& model, const typename Traits::JointVec
   if (ok(st) && !detail::all_finite(qd)) st = Status::NonFiniteInput;
   if (!ok(st)) { h.setZero(); return st; }
   Traits::efforts(model, cfg, qd, Traits::JointVector::Zero(), opt, h);
-  return Status::Ok;
+  return detail::finite_or_zero(h);
 }
 
 template <class Traits>
@@ -79,7 +92,7 @@ Status inverse_dynamics_joint(const typename Traits::Model& model, const typenam
   if (ok(st) && !(detail::all_finite(qd) && detail::all_finite(qdd))) st = Status::NonFiniteInput;
   if (!ok(st)) { tau.setZero(); return st; }
   Traits::efforts(model, cfg, qd, qdd, opt, tau);
-  return Status::Ok;
+  return detail::finite_or_zero(tau);
 }
 
 // qdd = M^-1 (tau - h). Singular when M is not numerically positive definite.

@@ -7,7 +7,7 @@ enum class Status : int {
   Ok = 0,
   Unreachable = -1,        // the requested pose / joint set has no real solution
   Singular = -2,           // a Jacobian factor is below the caller's threshold
-  NonFiniteInput = -3,     // NaN or infinity among the inputs
+  NonFiniteInput = -3,     // NaN or infinity among the inputs, or finite inputs whose result overflows
   InvalidParameters = -4,  // geometry or inertia that describes no robot
   NotConverged = -5,       // an iterative solve hit its iteration cap
 };
