@@ -1,0 +1,376 @@
+#pragma once
+// Carpal Wrist position, velocity and acceleration analysis in closed form (docs/carpal.md).
+// Leg i's midplane node m_i = b_i + l (-cos th e_i + sin th z) lies on the midplane
+// N . x = h; the distal plate is the mirror image of the base through that plane. The
+// independent "normal coordinates" s = (N_1, N_2, p_d) are the outputs of the source's
+// Eq. 5.1; with h = p_d N_3 the closure of leg i is g_i(s, th_i) = N(s) . m_i(th_i) - h(s) = 0.
+#include <cmath>
+
+#include "pardyn/carpal/params.hpp"
+#include "pardyn/core/linear_solve.hpp"
+
+namespace pardyn {
+namespace carpal {
+
+// Thresholds below which a configuration is reported Singular.
+template <class S>
+struct Tolerances {
+  S min_serial = S(1e-4);    // min_i |N . dm_i/dth_i| / l: a node moving within the midplane
+  S min_parallel = S(1e-6);  // scale-free |det| of dg/ds: midplane nodes (nearly) collinear
+  S min_normal_z = S(1e-6);  // N_3 (plunge undefined when the midplane contains the base normal)
+};
+
+// Position-level quantities of one leg.
+template <class S>
+struct LegPose {
+  S cos_theta = S(1), sin_theta = S(0);
+  Vec3<S> node = Vec3<S>::Zero();     // m_i
+  Vec3<S> arm = Vec3<S>::Zero();      // m_i - b_i, |arm| = l
+  Vec3<S> tangent = Vec3<S>::Zero();  // dm_i/dth_i = u_i x arm
+  S lever = S(0);                     // dg_i/dth_i = N . tangent (< 0 on the documented branch)
+};
+
+// A configuration. Tool-space coordinates (alpha, beta, plunge) of Eqs. 5.3-5.4, the
+// midplane (normal, height), the distal plate, and the closure Jacobians.
+template <class S>
+struct CarpalPose {
+  Vec3<S> theta = Vec3<S>::Zero();
+  Vec3<S> normal = Vec3<S>::UnitZ();  // N, N_3 > 0
+  S plunge = S(0);                    // p_d: the midplane meets the base normal at p_d z_B
+  S height = S(0);                    // h = N . m_i = p_d N_3
+  S alpha = S(0), beta = S(0);        // Eqs. 5.3-5.4; beta in [0, pi), alpha = 0 when beta = 0
+  Vec3<S> centre = Vec3<S>::Zero();   // distal-plate centre 2 h N = p_d (z_B + z_D)
+  Mat3<S> R = Mat3<S>::Identity();    // {D} in {B}: (I - 2 N N^T) diag(1, 1, -1)
+  Vec3<S> distal_joints[3] = {Vec3<S>::Zero(), Vec3<S>::Zero(), Vec3<S>::Zero()};  // d_i, mirror of b_i
+  LegPose<S> legs[3];
+  Mat3<S> dN_ds = Mat3<S>::Zero();    // columns dN/ds_k
+  Vec3<S> dh_ds = Vec3<S>::Zero();    // dh/ds
+  Mat3<S> G_s = Mat3<S>::Zero();      // dg/ds, row i = leg i
+  Mat3<S> G_s_inv = Mat3<S>::Zero();  // filled by factorize
+  Mat3<S> J = Mat3<S>::Zero();        // ds/dth, the Jacobian of Eqs. 5.1-5.2 (filled by factorize)
+  S serial_measure = S(0);            // min_i |lever_i| / l, in [0, 1]
+  S parallel_measure = S(0);          // |det G_s| / prod of its column norms, in [0, 1]
+};
+
+// Velocities and accelerations of the joints, of s, of the midplane and of the distal plate.
+template <class S>
+struct CarpalMotion {
+  CarpalPose<S> pose;
+  Vec3<S> thetad = Vec3<S>::Zero(), thetadd = Vec3<S>::Zero();
+  Vec3<S> sd = Vec3<S>::Zero(), sdd = Vec3<S>::Zero();   // (N_1, N_2, p_d) rates
+  Vec3<S> Nd = Vec3<S>::Zero(), Ndd = Vec3<S>::Zero();   // midplane normal
+  S hd = S(0), hdd = S(0);                               // midplane height
+  Vec3<S> omega = Vec3<S>::Zero(), omegad = Vec3<S>::Zero();          // distal plate: 2 N x Nd, 2 N x Ndd
+  Vec3<S> centre_vel = Vec3<S>::Zero(), centre_acc = Vec3<S>::Zero();  // distal-plate centre
+};
+
+namespace detail {
+
+template <class S> void zero_pose(CarpalPose<S>& pose) noexcept { pose = CarpalPose<S>(); }
+
+// Leg vectors for a known angle (cos, sin) and midplane normal.
+template <class S>
+void fill_leg(const CarpalModel<S>& m, int i, const S& c, const S& s, const Vec3<S>& N, LegPose<S>& leg) noexcept {
+  const S l = m.params().l;
+  const Vec3<S>& e = m.e(i);
+  leg.cos_theta = c;
+  leg.sin_theta = s;
+  leg.arm = Vec3<S>(-l * c * e.x(), -l * c * e.y(), l * s);
+  leg.node = m.joint(i) + leg.arm;
+  leg.tangent = Vec3<S>(l * s * e.x(), l * s * e.y(), l * c);
+  leg.lever = N.dot(leg.tangent);
+}
+
+// Everything that follows from the midplane (N, p_d): tool-space angles, distal plate,
+// derivatives with respect to s.
+template <class S>
+void fill_midplane(const CarpalModel<S>& m, const Vec3<S>& N, const S& plunge, CarpalPose<S>& pose) noexcept {
+  using std::atan2;
+  using std::sqrt;
+  pose.normal = N;
+  pose.plunge = plunge;
+  pose.height = plunge * N.z();
+  const S sigma = sqrt(N.x() * N.x() + N.y() * N.y());
+  pose.alpha = sigma > S(0) ? atan2(N.y(), N.x()) : S(0);  // Eq. 5.3
+  pose.beta = S(2) * atan2(sigma, N.z());                  // Eq. 5.4: sin(beta/2) = |(N_1, N_2)|
+  const Mat3<S> Q = Mat3<S>::Identity() - S(2) * N * N.transpose();
+  pose.R = Q;
+  pose.R.col(2) = -Q.col(2);
+  pose.centre = S(2) * pose.height * N;
+  for (int i = 0; i < 3; ++i) pose.distal_joints[i] = pose.centre + Q * m.joint(i);
+  const S r1 = N.x() / N.z(), r2 = N.y() / N.z();
+  pose.dN_ds << S(1), S(0), S(0), S(0), S(1), S(0), -r1, -r2, S(0);
+  pose.dh_ds = Vec3<S>(-plunge * r1, -plunge * r2, N.z());
+}
+
+template <class S>
+void fill_closure(CarpalPose<S>& pose) noexcept {
+  for (int i = 0; i < 3; ++i)
+    pose.G_s.row(i) = (pose.legs[i].node.transpose() * pose.dN_ds) - pose.dh_ds.transpose();
+}
+
+// Velocity-product term of the second time derivative of g_i (docs/carpal.md, "Accelerations").
+template <class S>
+S closure_bias(const CarpalPose<S>& pose, int i, const Vec3<S>& Nd, const S& pd, const S& thetad) noexcept {
+  const LegPose<S>& leg = pose.legs[i];
+  const S kappa = -Nd.squaredNorm() / pose.normal.z();  // d^2 N_3/dt^2 at zero s acceleration
+  return kappa * (leg.node.z() - pose.plunge) + S(2) * thetad * Nd.dot(leg.tangent) -
+         thetad * thetad * pose.normal.dot(leg.arm) - S(2) * pd * Nd.z();
+}
+
+}  // namespace detail
+
+// Midplane normal of tool-space pointing angles: N = (c_a sin(b/2), s_a sin(b/2), cos(b/2)).
+template <class S>
+Vec3<S> normal_from_pointing(const S& alpha, const S& beta) noexcept {
+  using std::cos;
+  using std::sin;
+  const S sh = sin(beta / S(2));
+  return Vec3<S>(cos(alpha) * sh, sin(alpha) * sh, cos(beta / S(2)));
+}
+
+// Inverse kinematics from the midplane normal N (normalized here; N_3 > 0 required) and
+// the plunge. Leg i: A cos th + B sin th = C with A = -l N.e_i, B = l N_3, C = h - b N.e_i;
+// the branch th = atan2(B, A) + atan2(D, C), D = sqrt(A^2 + B^2 - C^2) >= 0, puts the
+// node outside the base joint circle at the home pose (th > 90 deg) and gives th in (0, 2 pi).
+template <class S>
+Status inverse_kinematics_normal(const CarpalModel<S>& m, const Vec3<S>& normal, const S& plunge,
+                                 CarpalPose<S>& pose) noexcept {
+  using std::atan2;
+  using std::sqrt;
+  if (!pardyn::detail::all_finite(normal) || !pardyn::detail::is_finite(plunge)) {
+    detail::zero_pose(pose);
+    return Status::NonFiniteInput;
+  }
+  const S n = normal.norm();
+  if (!(n > S(0)) || !(normal.z() > S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
+  const Vec3<S> N = normal / n;
+  const auto& q = m.params();
+  const S h = plunge * N.z();
+  for (int i = 0; i < 3; ++i) {
+    const S ne = N.dot(m.e(i));
+    const S A = -q.l * ne, B = q.l * N.z(), C = h - q.b * ne;
+    const S rho2 = A * A + B * B;
+    const S disc = rho2 - C * C;
+    if (!(disc >= S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
+    const S D = sqrt(disc);
+    pose.theta(i) = atan2(B, A) + atan2(D, C);
+    detail::fill_leg(m, i, (A * C - B * D) / rho2, (B * C + A * D) / rho2, N, pose.legs[i]);
+  }
+  detail::fill_midplane(m, N, plunge, pose);
+  detail::fill_closure(pose);
+  return Status::Ok;
+}
+
+// Inverse kinematics from tool-space coordinates x = (alpha, beta, p_d); beta may be signed.
+template <class S>
+Status inverse_kinematics(const CarpalModel<S>& m, const Vec3<S>& x, CarpalPose<S>& pose) noexcept {
+  if (!pardyn::detail::all_finite(x)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
+  return inverse_kinematics_normal(m, normal_from_pointing(x(0), x(1)), x(2), pose);
+}
+
+template <class S>
+Status inverse_kinematics(const CarpalModel<S>& m, const Vec3<S>& x, Vec3<S>& theta) noexcept {
+  CarpalPose<S> pose;
+  const Status st = inverse_kinematics(m, x, pose);
+  theta = pose.theta;
+  return st;
+}
+
+// Forward kinematics: the midplane through the three nodes, N = (m_2 - m_1) x (m_3 - m_2)
+// normalized with N_3 > 0, h = N . m_1, p_d = h / N_3.
+template <class S>
+Status forward_kinematics(const CarpalModel<S>& m, const Vec3<S>& theta, CarpalPose<S>& pose,
+                          const Tolerances<S>& tol = {}) noexcept {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  if (!pardyn::detail::all_finite(theta)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
+  S c[3], s[3];
+  Vec3<S> node[3];
+  const S l = m.params().l;
+  for (int i = 0; i < 3; ++i) {
+    c[i] = cos(theta(i));
+    s[i] = sin(theta(i));
+    node[i] = m.joint(i) + Vec3<S>(-l * c[i] * m.e(i).x(), -l * c[i] * m.e(i).y(), l * s[i]);
+  }
+  const Vec3<S> a = node[1] - node[0], b = node[2] - node[1];
+  Vec3<S> n = a.cross(b);
+  const S n2 = n.squaredNorm(), scale = a.squaredNorm() * b.squaredNorm();
+  if (!(scale > S(0)) || !(n2 > S(1e-12) * scale)) { detail::zero_pose(pose); return Status::Singular; }
+  n /= sqrt(n2);
+  if (n.z() < S(0)) n = -n;
+  if (!(n.z() > tol.min_normal_z)) { detail::zero_pose(pose); return Status::Singular; }
+  const S h = (n.dot(node[0]) + n.dot(node[1]) + n.dot(node[2])) / S(3);
+  for (int i = 0; i < 3; ++i) detail::fill_leg(m, i, c[i], s[i], n, pose.legs[i]);
+  detail::fill_midplane(m, n, h / n.z(), pose);
+  detail::fill_closure(pose);
+  pose.theta = theta;
+  return Status::Ok;
+}
+
+template <class S>
+Status forward_kinematics(const CarpalModel<S>& m, const Vec3<S>& theta, Vec3<S>& x) noexcept {
+  CarpalPose<S> pose;
+  const Status st = forward_kinematics(m, theta, pose);
+  x = Vec3<S>(pose.alpha, pose.beta, pose.plunge);
+  if (!ok(st)) x.setZero();
+  return st;
+}
+
+// Singularity measures, G_s^-1 and the Jacobian J = ds/dth = -G_s^-1 diag(lever) (Eq. 5.2).
+template <class S>
+Status factorize(const CarpalModel<S>& m, CarpalPose<S>& pose, const Tolerances<S>& tol = {}) noexcept {
+  S lo = S(1);
+  for (int i = 0; i < 3; ++i) {
+    const S v = pardyn::detail::abs_value(pose.legs[i].lever) / m.params().l;
+    if (v < lo) lo = v;
+  }
+  pose.serial_measure = lo;
+  S scaled_det = S(0);
+  const Status par = pardyn::detail::inverse3(pose.G_s, tol.min_parallel, pose.G_s_inv, scaled_det);
+  pose.parallel_measure = pardyn::detail::abs_value(scaled_det);
+  if (!ok(par)) { pose.J.setZero(); return par; }
+  for (int i = 0; i < 3; ++i) pose.J.col(i) = -pose.G_s_inv.col(i) * pose.legs[i].lever;
+  if (lo < tol.min_serial || !(pose.normal.z() > tol.min_normal_z)) return Status::Singular;
+  return Status::Ok;
+}
+
+// The one number to watch near singular poses: min(serial, parallel) in [0, 1].
+template <class S>
+S singularity_measure(const CarpalPose<S>& pose) noexcept {
+  return pose.serial_measure < pose.parallel_measure ? pose.serial_measure : pose.parallel_measure;
+}
+
+template <class S>
+Status jacobian(const CarpalModel<S>& m, const Vec3<S>& theta, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
+  CarpalPose<S> pose;
+  Status st = forward_kinematics(m, theta, pose, tol);
+  if (ok(st)) st = factorize(m, pose, tol);
+  if (!ok(st)) { J.setZero(); return st; }
+  J = pose.J;
+  return Status::Ok;
+}
+
+// sd = J thd (Eq. 5.1).
+template <class S>
+void normal_velocity(const CarpalPose<S>& pose, const Vec3<S>& thetad, Vec3<S>& sd) noexcept {
+  sd = pose.J * thetad;
+}
+
+// thd_i = -(G_s sd)_i / lever_i: the inverse velocity problem is diagonal.
+template <class S>
+void joint_velocity(const CarpalPose<S>& pose, const Vec3<S>& sd, Vec3<S>& thetad) noexcept {
+  const Vec3<S> r = pose.G_s * sd;
+  for (int i = 0; i < 3; ++i) thetad(i) = -r(i) / pose.legs[i].lever;
+}
+
+// G_s sdd + diag(lever) thdd + gamma = 0, gamma the velocity-product term.
+template <class S>
+void normal_acceleration(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3<S>& thetad,
+                         const Vec3<S>& thetadd, Vec3<S>& sdd) noexcept {
+  const Vec3<S> Nd = pose.dN_ds * sd;
+  Vec3<S> rhs;
+  for (int i = 0; i < 3; ++i)
+    rhs(i) = pose.legs[i].lever * thetadd(i) + detail::closure_bias(pose, i, Nd, sd.z(), thetad(i));
+  sdd = -(pose.G_s_inv * rhs);
+}
+
+template <class S>
+void joint_acceleration(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3<S>& sdd, const Vec3<S>& thetad,
+                        Vec3<S>& thetadd) noexcept {
+  const Vec3<S> Nd = pose.dN_ds * sd;
+  const Vec3<S> r = pose.G_s * sdd;
+  for (int i = 0; i < 3; ++i)
+    thetadd(i) = -(r(i) + detail::closure_bias(pose, i, Nd, sd.z(), thetad(i))) / pose.legs[i].lever;
+}
+
+// Tool-space rates (alpha, beta, p_d) to s rates; defined for every beta (signed).
+template <class S>
+void normal_rates_from_tool(const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& xdd, Vec3<S>& sd,
+                            Vec3<S>& sdd) noexcept {
+  using std::cos;
+  using std::sin;
+  const S ca = cos(x(0)), sa = sin(x(0)), sh = sin(x(1) / S(2)), ch = cos(x(1) / S(2));
+  const S ad = xd(0), bd = xd(1);
+  sd = Vec3<S>(-sa * sh * ad + ca * ch * bd / S(2), ca * sh * ad + sa * ch * bd / S(2), xd(2));
+  const S w = ad * ad + bd * bd / S(4);
+  sdd = Vec3<S>(-sa * sh * xdd(0) + ca * ch * xdd(1) / S(2) - ca * sh * w - sa * ch * ad * bd,
+                ca * sh * xdd(0) + sa * ch * xdd(1) / S(2) - sa * sh * w + ca * ch * ad * bd, xdd(2));
+}
+
+// The inverse: Singular at beta = 0 where alpha is undefined (Eqs. 5.22-5.23, corrected).
+template <class S>
+Status tool_rates_from_normal(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3<S>& sdd, Vec3<S>& xd,
+                              Vec3<S>& xdd, const S& min_sin_half_beta = S(1e-6)) noexcept {
+  using std::cos;
+  using std::sin;
+  const S ca = cos(pose.alpha), sa = sin(pose.alpha), sh = sin(pose.beta / S(2)), ch = cos(pose.beta / S(2));
+  if (!(sh > min_sin_half_beta) || !(ch > S(0))) { xd.setZero(); xdd.setZero(); return Status::Singular; }
+  // [N1d; N2d] = A [ad; bd], A = [[-sa sh, ca ch/2], [ca sh, sa ch/2]], det A = -sh ch / 2.
+  const S ad = (-sa * sd(0) + ca * sd(1)) / sh;
+  const S bd = S(2) * (ca * sd(0) + sa * sd(1)) / ch;
+  const S w = ad * ad + bd * bd / S(4);
+  const S r1 = sdd(0) + ca * sh * w + sa * ch * ad * bd;
+  const S r2 = sdd(1) + sa * sh * w - ca * ch * ad * bd;
+  xd = Vec3<S>(ad, bd, sd(2));
+  xdd = Vec3<S>((-sa * r1 + ca * r2) / sh, S(2) * (ca * r1 + sa * r2) / ch, sdd(2));
+  return Status::Ok;
+}
+
+// Midplane and distal-plate motion once s, sd, sdd are known (docs/carpal.md, "Distal plate").
+template <class S>
+void plate_motion(CarpalMotion<S>& mo) noexcept {
+  const CarpalPose<S>& P = mo.pose;
+  const Vec3<S>& N = P.normal;
+  mo.Nd = P.dN_ds * mo.sd;
+  const S kappa = -mo.Nd.squaredNorm() / N.z();
+  mo.Ndd = P.dN_ds * mo.sdd + Vec3<S>(S(0), S(0), kappa);
+  mo.hd = P.dh_ds.dot(mo.sd);
+  mo.hdd = P.dh_ds.dot(mo.sdd) + S(2) * mo.sd.z() * mo.Nd.z() + P.plunge * kappa;
+  mo.omega = S(2) * N.cross(mo.Nd);
+  mo.omegad = S(2) * N.cross(mo.Ndd);
+  mo.centre_vel = S(2) * (mo.hd * N + P.height * mo.Nd);
+  mo.centre_acc = S(2) * (mo.hdd * N + S(2) * mo.hd * mo.Nd + P.height * mo.Ndd);
+}
+
+template <class S>
+bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept {
+  return pardyn::detail::all_finite(a) && pardyn::detail::all_finite(b) && pardyn::detail::all_finite(c);
+}
+
+// Full motion from a joint state (th, thd, thdd).
+template <class S>
+Status motion_from_joints(const CarpalModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
+                          const Vec3<S>& thetadd, CarpalMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+  mo = CarpalMotion<S>();
+  if (!finite_state(theta, thetad, thetadd)) return Status::NonFiniteInput;
+  Status st = forward_kinematics(m, theta, mo.pose, tol);
+  if (ok(st)) st = factorize(m, mo.pose, tol);
+  if (!ok(st)) { mo = CarpalMotion<S>(); return st; }
+  mo.thetad = thetad;
+  mo.thetadd = thetadd;
+  normal_velocity(mo.pose, thetad, mo.sd);
+  normal_acceleration(mo.pose, mo.sd, thetad, thetadd, mo.sdd);
+  plate_motion(mo);
+  return Status::Ok;
+}
+
+// Full motion from a tool-space state x = (alpha, beta, p_d) and its rates.
+template <class S>
+Status motion_from_tool(const CarpalModel<S>& m, const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& xdd,
+                        CarpalMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+  mo = CarpalMotion<S>();
+  if (!finite_state(x, xd, xdd)) return Status::NonFiniteInput;
+  Status st = inverse_kinematics(m, x, mo.pose);
+  if (ok(st)) st = factorize(m, mo.pose, tol);
+  if (!ok(st)) { mo = CarpalMotion<S>(); return st; }
+  normal_rates_from_tool(x, xd, xdd, mo.sd, mo.sdd);
+  joint_velocity(mo.pose, mo.sd, mo.thetad);
+  joint_acceleration(mo.pose, mo.sd, mo.sdd, mo.thetad, mo.thetadd);
+  plate_motion(mo);
+  return Status::Ok;
+}
+
+}  // namespace carpal
+}  // namespace pardyn
