@@ -1,5 +1,6 @@
 #pragma once
 // Umbrella header: every robot family.
+#include "pardyn/carpal.hpp"
 #include "pardyn/core/status.hpp"
 #include "pardyn/delta.hpp"
 #include "pardyn/version.hpp"
