@@ -1,0 +1,123 @@
+"""Trajectory helpers: geometry, derivatives consistent with the positions, and the C++
+torques along each helper's output against the SymPy reference."""
+import numpy as np
+import pytest
+
+from conftest import MODELS, TOL, reference, rel_err
+from pardyn import trajectories as tj
+
+Z0 = -0.9
+
+
+def helpers():
+    return {
+        "line_quintic": tj.line([-0.2, 0.1, -0.8], [0.25, -0.15, -1.05], 0.4, dt=5e-4),
+        "line_trapezoidal": tj.line([-0.2, 0.1, -0.8], [0.25, -0.15, -1.05], 0.4, profile="trapezoidal", dt=5e-4,
+                                    accel_fraction=0.25),
+        "circle": tj.circle([0.05, -0.02, -0.85], 0.15, frequency=1.5, turns=1, dt=5e-4),
+        "gate": tj.gate(dt=5e-4),
+        "gate_blended_cycle": tj.gate(start=[0, -0.15, Z0], direction=[0, 1, 0], duration=0.35, blend=0.5,
+                                      cycle=True, dt=5e-4),
+    }
+
+
+HELPERS = helpers()
+
+
+@pytest.mark.parametrize("name", sorted(HELPERS))
+def test_shapes_and_derivatives(name):
+    t, p, pd, pdd = HELPERS[name]
+    n = t.shape[0]
+    assert t.ndim == 1 and p.shape == pd.shape == pdd.shape == (n, 3)
+    assert p.dtype == pd.dtype == pdd.dtype == np.float64
+    assert np.all(np.diff(t) > 0)
+    # Velocity is the derivative of position and acceleration that of velocity: integrate
+    # them back with the trapezoidal rule (second order, exact enough at dt = 0.5 ms).
+    dt = np.diff(t)[:, None]
+    p_int = p[0] + np.vstack([np.zeros(3), np.cumsum(0.5 * (pd[1:] + pd[:-1]) * dt, axis=0)])
+    pd_int = pd[0] + np.vstack([np.zeros(3), np.cumsum(0.5 * (pdd[1:] + pdd[:-1]) * dt, axis=0)])
+    assert np.max(np.abs(p_int - p)) < 1e-5 * max(1.0, np.abs(p).max())
+    # (the trapezoid's acceleration jumps: each of its 4 jumps costs up to dt/2 |pdd|)
+    jumps = 2 * dt.max() * np.abs(pdd).max() if "trapezoidal" in name else 0.0
+    assert np.max(np.abs(pd_int - pd)) < 1e-4 * max(1.0, np.abs(pd).max()) + jumps
+
+
+def test_line_endpoints():
+    for prof in ("quintic", "trapezoidal"):
+        t, p, pd, pdd = tj.line([0, 0, -0.8], [0.1, 0.2, -1.0], 0.5, profile=prof, n=101)
+        assert t[0] == 0 and t[-1] == pytest.approx(0.5)
+        assert np.allclose(p[0], [0, 0, -0.8], atol=1e-15) and np.allclose(p[-1], [0.1, 0.2, -1.0], atol=1e-15)
+        assert np.allclose(pd[[0, -1]], 0, atol=1e-15)
+        # the path is straight: every point on the segment
+        d = np.array([0.1, 0.2, -0.2])
+        s = (p - [0, 0, -0.8]) @ d / d.dot(d)
+        assert np.allclose(p, [0, 0, -0.8] + s[:, None] * d, atol=1e-14)
+    _, _, _, pdd = tj.line([0, 0, -0.8], [0.1, 0.2, -1.0], 0.5, n=101)
+    assert np.allclose(pdd[[0, -1]], 0, atol=1e-12)  # minimum jerk: rest with zero acceleration
+    # minimum-jerk peak speed is 15/8 of the mean speed
+    _, _, pd, _ = tj.line([0, 0, -0.8], [0.3, 0, -0.8], 0.5, n=1001)
+    assert np.max(pd[:, 0]) == pytest.approx(15 / 8 * 0.3 / 0.5, rel=1e-6)
+
+
+def test_trapezoid_cruise_speed():
+    _, _, pd, pdd = tj.line([0, 0, -0.8], [0.3, 0, -0.8], 0.5, profile="trapezoidal", accel_fraction=0.25, n=1001)
+    assert np.max(pd[:, 0]) == pytest.approx(0.3 / 0.5 / 0.75)
+    assert set(np.round(np.unique(pdd[:, 0]), 9)) <= {0.0, round(0.3 / 0.75 / 0.25 / 0.25, 9),
+                                                      -round(0.3 / 0.75 / 0.25 / 0.25, 9)}
+
+
+def test_circle_geometry():
+    c = np.array([0.05, -0.02, -0.85])
+    t, p, pd, pdd = tj.circle(c, 0.15, frequency=2.0, n=200)
+    assert np.allclose(np.linalg.norm(p - c, axis=1), 0.15) and np.allclose(p[:, 2], c[2])
+    assert np.allclose(np.linalg.norm(pd, axis=1), 0.15 * 4 * np.pi)
+    assert np.allclose(pdd, -(2 * np.pi * 2.0) ** 2 * (p - c))
+    assert t[-1] == pytest.approx(0.5)
+
+
+def test_gate_geometry():
+    start = np.array([-0.1525, 0.0, Z0])
+    t, p, pd, pdd = tj.gate(start=start, dt=1e-4)
+    assert np.allclose(p[0], start) and np.allclose(p[-1], start + [0.305, 0, 0])
+    assert np.max(p[:, 2]) == pytest.approx(Z0 + 0.025)
+    assert np.allclose(pd[[0, -1]], 0) and np.allclose(pdd[[0, -1]], 0, atol=1e-9)
+    # sequential strokes: while moving across the platform is at the top
+    across = np.abs(pd[:, 0]) > 1e-9
+    assert np.allclose(p[across, 2], Z0 + 0.025)
+    # the cycle comes back to the start, and blending shortens nothing but the corners
+    _, pc, _, _ = tj.gate(start=start, cycle=True, blend=0.4, n=2001)
+    assert np.allclose(pc[0], start) and np.allclose(pc[-1], start) and np.allclose(pc[1000], start + [0.305, 0, 0])
+
+
+def test_differentiate_recovers_derivatives():
+    t, p, pd, pdd = tj.line([0, 0, -0.8], [0.1, 0.2, -1.0], 0.5, n=2001)
+    _, _, pd2, pdd2 = tj.differentiate(t, p)
+    assert np.max(np.abs(pd2 - pd)) < 1e-5 * np.abs(pd).max()
+    assert np.max(np.abs(pdd2[5:-5] - pdd[5:-5])) < 1e-4 * np.abs(pdd).max()
+
+
+@pytest.mark.parametrize("bad", [
+    lambda: tj.line([0, 0], [0, 0, -1], 1.0),
+    lambda: tj.line([0, 0, -0.8], [0, 0, -1], -1.0),
+    lambda: tj.line([0, 0, -0.8], [0, 0, -1], 1.0, profile="cubic"),
+    lambda: tj.line([0, 0, -0.8], [0, 0, -1], 1.0, profile="trapezoidal", accel_fraction=0.7),
+    lambda: tj.circle([0, 0, -0.8], -0.1),
+    lambda: tj.gate(blend=1.0),
+    lambda: tj.gate(direction=[0, 0, 1]),
+    lambda: tj.gate(n=1),
+    lambda: tj.differentiate([0, 1, 1], np.zeros((3, 3))),
+])
+def test_bad_arguments_raise(bad):
+    with pytest.raises(ValueError):
+        bad()
+
+
+@pytest.mark.parametrize("model", MODELS, ids=str)
+@pytest.mark.parametrize("name", sorted(HELPERS))
+def test_torques_along_helpers_match_reference(brinker, name, model):
+    t, p, pd, pdd = HELPERS[name]
+    tau = brinker.inverse_dynamics(p, pd, pdd, model=model)
+    ref = reference(brinker, model).inverse_dynamics(p, pd, pdd)
+    err = rel_err(tau, ref)
+    print("\n  %-20s %-8s %5d points: max relative error %.2e" % (name, model, t.shape[0], err))
+    assert err < TOL
