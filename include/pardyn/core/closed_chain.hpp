@@ -47,6 +47,7 @@ Status lagrange_efforts(const ClosedChainJacobian<S, Nu, Na>& J, const Eigen::Ma
   const Status st = detail::lu_solve<S, Nu, 1>(Phi_uT, E_u, min_pivot_ratio, lambda);
   if (!ok(st)) { tau.setZero(); return st; }
   tau = E_a - J.Phi_a.transpose() * lambda;
+  if (!detail::all_finite(tau)) { tau.setZero(); lambda.setZero(); return Status::NonFiniteInput; }
   return Status::Ok;
 }
 
@@ -55,6 +56,7 @@ template <class S, int Nu, int Na>
 Status virtual_work_efforts(const Eigen::Matrix<S, Nu, Na>& du_da, const Eigen::Matrix<S, Nu, 1>& E_u,
                             const Eigen::Matrix<S, Na, 1>& E_a, Eigen::Matrix<S, Na, 1>& tau) noexcept {
   tau = E_a + du_da.transpose() * E_u;
+  if (!detail::all_finite(tau)) { tau.setZero(); return Status::NonFiniteInput; }
   return Status::Ok;
 }
 

@@ -48,6 +48,12 @@ Status lu_solve(const Eigen::Matrix<S, N, N>& A, const Eigen::Matrix<S, N, M>& b
     return Status::Singular;
   }
   x = lu.solve(b);
+  // A NaN pivot escapes the min/max test above, and a NaN or huge right-hand side (or a
+  // tiny matrix) gives a non-finite x: never return that as Ok.
+  if (!all_finite(x)) {
+    x.setZero();
+    return Status::NonFiniteInput;
+  }
   return Status::Ok;
 }
 
