@@ -32,14 +32,21 @@ def test_shapes_and_derivatives(name):
     assert p.dtype == pd.dtype == pdd.dtype == np.float64
     assert np.all(np.diff(t) > 0)
     # Velocity is the derivative of position and acceleration that of velocity: integrate
-    # them back with the trapezoidal rule (second order, exact enough at dt = 0.5 ms).
+    # them back with the trapezoidal rule, whose error is at most T dt^2 / 12 max|f''| for the
+    # integrand f (f'' estimated by finite differences; a factor 2 of margin).
     dt = np.diff(t)[:, None]
     p_int = p[0] + np.vstack([np.zeros(3), np.cumsum(0.5 * (pd[1:] + pd[:-1]) * dt, axis=0)])
     pd_int = pd[0] + np.vstack([np.zeros(3), np.cumsum(0.5 * (pdd[1:] + pdd[:-1]) * dt, axis=0)])
-    assert np.max(np.abs(p_int - p)) < 1e-5 * max(1.0, np.abs(p).max())
-    # (the trapezoid's acceleration jumps: each of its 4 jumps costs up to dt/2 |pdd|)
-    jumps = 2 * dt.max() * np.abs(pdd).max() if "trapezoidal" in name else 0.0
-    assert np.max(np.abs(pd_int - pd)) < 1e-4 * max(1.0, np.abs(pd).max()) + jumps
+    h, T = dt.max(), t[-1] - t[0]
+    d2 = lambda f: np.abs(np.gradient(np.gradient(f, t, axis=0), t, axis=0)).max()
+    if "trapezoidal" in name:
+        # pdd is piecewise constant: exact but at its 4 jumps, each costing up to h/2 |pdd|
+        bound_pd = 2 * h * np.abs(pdd).max()
+    else:
+        bound_pd = 2 * T * h**2 / 12 * d2(pdd)
+    bound_p = 2 * T * h**2 / 12 * np.abs(np.gradient(pdd, t, axis=0)).max() + 1e-12
+    assert np.max(np.abs(p_int - p)) < bound_p
+    assert np.max(np.abs(pd_int - pd)) < bound_pd + 1e-12
 
 
 def test_line_endpoints():
