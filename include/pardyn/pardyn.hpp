@@ -3,4 +3,5 @@
 #include "pardyn/carpal.hpp"
 #include "pardyn/core/status.hpp"
 #include "pardyn/delta.hpp"
+#include "pardyn/rps3.hpp"
 #include "pardyn/version.hpp"
