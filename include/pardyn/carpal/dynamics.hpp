@@ -30,7 +30,7 @@ void efforts(const CarpalModel<S>& m, const CarpalMotion<S>& mo, const DynamicsO
 
 // Actuator moments for a tool-space state x = (alpha, beta, p_d) and its rates.
 template <class S>
-Status inverse_dynamics(const CarpalModel<S>& m, const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& xdd,
+Status inverse_dynamics(const CarpalModel<S>& m, const In3<S>& x, const In3<S>& xd, const In3<S>& xdd,
                         Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
   CarpalMotion<S> mo;
   const Status st = motion_from_tool(m, x, xd, xdd, mo, opt.tol);
@@ -79,26 +79,26 @@ struct CarpalTraits {
 
 // Convenience wrappers with the wrist's types spelled out.
 template <class S>
-Status inverse_dynamics_joint(const CarpalModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
-                              const Vec3<S>& thetadd, Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
+Status inverse_dynamics_joint(const CarpalModel<S>& m, const In3<S>& theta, const In3<S>& thetad,
+                              const In3<S>& thetadd, Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::inverse_dynamics_joint<CarpalTraits<S>>(m, theta, thetad, thetadd, tau, opt);
 }
 template <class S>
-Status mass_matrix(const CarpalModel<S>& m, const Vec3<S>& theta, Mat3<S>& M, const DynamicsOptions<S>& opt = {}) noexcept {
+Status mass_matrix(const CarpalModel<S>& m, const In3<S>& theta, Mat3<S>& M, const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::mass_matrix<CarpalTraits<S>>(m, theta, M, opt);
 }
 template <class S>
-Status bias(const CarpalModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad, Vec3<S>& h,
+Status bias(const CarpalModel<S>& m, const In3<S>& theta, const In3<S>& thetad, Vec3<S>& h,
             const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::bias<CarpalTraits<S>>(m, theta, thetad, h, opt);
 }
 template <class S>
-Status gravity_torques(const CarpalModel<S>& m, const Vec3<S>& theta, Vec3<S>& tau_g,
+Status gravity_torques(const CarpalModel<S>& m, const In3<S>& theta, Vec3<S>& tau_g,
                        const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::gravity_torques<CarpalTraits<S>>(m, theta, tau_g, opt);
 }
 template <class S>
-Status forward_dynamics(const CarpalModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad, const Vec3<S>& tau,
+Status forward_dynamics(const CarpalModel<S>& m, const In3<S>& theta, const In3<S>& thetad, const In3<S>& tau,
                         Vec3<S>& thetadd, const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::forward_dynamics<CarpalTraits<S>>(m, theta, thetad, tau, thetadd, opt);
 }

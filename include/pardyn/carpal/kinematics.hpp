@@ -70,9 +70,9 @@ template <class S> void zero_pose(CarpalPose<S>& pose) noexcept { pose = CarpalP
 
 // Leg vectors for a known angle (cos, sin) and midplane normal.
 template <class S>
-void fill_leg(const CarpalModel<S>& m, int i, const S& c, const S& s, const Vec3<S>& N, LegPose<S>& leg) noexcept {
+void fill_leg(const CarpalModel<S>& m, int i, const S& c, const S& s, const In3<S>& N, LegPose<S>& leg) noexcept {
   const S l = m.params().l;
-  const Vec3<S>& e = m.e(i);
+  const In3<S>& e = m.e(i);
   leg.cos_theta = c;
   leg.sin_theta = s;
   leg.arm = Vec3<S>(-l * c * e.x(), -l * c * e.y(), l * s);
@@ -84,7 +84,7 @@ void fill_leg(const CarpalModel<S>& m, int i, const S& c, const S& s, const Vec3
 // Everything that follows from the midplane (N, p_d): tool-space angles, distal plate,
 // derivatives with respect to s.
 template <class S>
-void fill_midplane(const CarpalModel<S>& m, const Vec3<S>& N, const S& plunge, CarpalPose<S>& pose) noexcept {
+void fill_midplane(const CarpalModel<S>& m, const In3<S>& N, const S& plunge, CarpalPose<S>& pose) noexcept {
   using std::atan2;
   using std::sqrt;
   pose.normal = N;
@@ -111,7 +111,7 @@ void fill_closure(CarpalPose<S>& pose) noexcept {
 
 // Velocity-product term of the second time derivative of g_i (docs/carpal.md, "Accelerations").
 template <class S>
-S closure_bias(const CarpalPose<S>& pose, int i, const Vec3<S>& Nd, const S& pd, const S& thetad) noexcept {
+S closure_bias(const CarpalPose<S>& pose, int i, const In3<S>& Nd, const S& pd, const S& thetad) noexcept {
   const LegPose<S>& leg = pose.legs[i];
   const S kappa = -Nd.squaredNorm() / pose.normal.z();  // d^2 N_3/dt^2 at zero s acceleration
   return kappa * (leg.node.z() - pose.plunge) + S(2) * thetad * Nd.dot(leg.tangent) -
@@ -134,7 +134,7 @@ Vec3<S> normal_from_pointing(const S& alpha, const S& beta) noexcept {
 // the branch th = atan2(B, A) + atan2(D, C), D = sqrt(A^2 + B^2 - C^2) >= 0, puts the
 // node outside the base joint circle at the home pose (th > 90 deg) and gives th in (0, 2 pi).
 template <class S>
-Status inverse_kinematics_normal(const CarpalModel<S>& m, const Vec3<S>& normal, const S& plunge,
+Status inverse_kinematics_normal(const CarpalModel<S>& m, const In3<S>& normal, const S& plunge,
                                  CarpalPose<S>& pose) noexcept {
   using std::atan2;
   using std::sqrt;
@@ -164,13 +164,13 @@ Status inverse_kinematics_normal(const CarpalModel<S>& m, const Vec3<S>& normal,
 
 // Inverse kinematics from tool-space coordinates x = (alpha, beta, p_d); beta may be signed.
 template <class S>
-Status inverse_kinematics(const CarpalModel<S>& m, const Vec3<S>& x, CarpalPose<S>& pose) noexcept {
+Status inverse_kinematics(const CarpalModel<S>& m, const In3<S>& x, CarpalPose<S>& pose) noexcept {
   if (!pardyn::detail::all_finite(x)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
   return inverse_kinematics_normal(m, normal_from_pointing(x(0), x(1)), x(2), pose);
 }
 
 template <class S>
-Status inverse_kinematics(const CarpalModel<S>& m, const Vec3<S>& x, Vec3<S>& theta) noexcept {
+Status inverse_kinematics(const CarpalModel<S>& m, const In3<S>& x, Vec3<S>& theta) noexcept {
   CarpalPose<S> pose;
   const Status st = inverse_kinematics(m, x, pose);
   theta = pose.theta;
@@ -180,7 +180,7 @@ Status inverse_kinematics(const CarpalModel<S>& m, const Vec3<S>& x, Vec3<S>& th
 // Forward kinematics: the midplane through the three nodes, N = (m_2 - m_1) x (m_3 - m_2)
 // normalized with N_3 > 0, h = N . m_1, p_d = h / N_3.
 template <class S>
-Status forward_kinematics(const CarpalModel<S>& m, const Vec3<S>& theta, CarpalPose<S>& pose,
+Status forward_kinematics(const CarpalModel<S>& m, const In3<S>& theta, CarpalPose<S>& pose,
                           const Tolerances<S>& tol = {}) noexcept {
   using std::cos;
   using std::sin;
@@ -210,7 +210,7 @@ Status forward_kinematics(const CarpalModel<S>& m, const Vec3<S>& theta, CarpalP
 }
 
 template <class S>
-Status forward_kinematics(const CarpalModel<S>& m, const Vec3<S>& theta, Vec3<S>& x) noexcept {
+Status forward_kinematics(const CarpalModel<S>& m, const In3<S>& theta, Vec3<S>& x) noexcept {
   CarpalPose<S> pose;
   const Status st = forward_kinematics(m, theta, pose);
   x = Vec3<S>(pose.alpha, pose.beta, pose.plunge);
@@ -243,7 +243,7 @@ S singularity_measure(const CarpalPose<S>& pose) noexcept {
 }
 
 template <class S>
-Status jacobian(const CarpalModel<S>& m, const Vec3<S>& theta, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
+Status jacobian(const CarpalModel<S>& m, const In3<S>& theta, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
   CarpalPose<S> pose;
   Status st = forward_kinematics(m, theta, pose, tol);
   if (ok(st)) st = factorize(m, pose, tol);
@@ -254,21 +254,21 @@ Status jacobian(const CarpalModel<S>& m, const Vec3<S>& theta, Mat3<S>& J, const
 
 // sd = J thd (Eq. 5.1).
 template <class S>
-void normal_velocity(const CarpalPose<S>& pose, const Vec3<S>& thetad, Vec3<S>& sd) noexcept {
+void normal_velocity(const CarpalPose<S>& pose, const In3<S>& thetad, Vec3<S>& sd) noexcept {
   sd = pose.J * thetad;
 }
 
 // thd_i = -(G_s sd)_i / lever_i: the inverse velocity problem is diagonal.
 template <class S>
-void joint_velocity(const CarpalPose<S>& pose, const Vec3<S>& sd, Vec3<S>& thetad) noexcept {
+void joint_velocity(const CarpalPose<S>& pose, const In3<S>& sd, Vec3<S>& thetad) noexcept {
   const Vec3<S> r = pose.G_s * sd;
   for (int i = 0; i < 3; ++i) thetad(i) = -r(i) / pose.legs[i].lever;
 }
 
 // G_s sdd + diag(lever) thdd + gamma = 0, gamma the velocity-product term.
 template <class S>
-void normal_acceleration(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3<S>& thetad,
-                         const Vec3<S>& thetadd, Vec3<S>& sdd) noexcept {
+void normal_acceleration(const CarpalPose<S>& pose, const In3<S>& sd, const In3<S>& thetad,
+                         const In3<S>& thetadd, Vec3<S>& sdd) noexcept {
   const Vec3<S> Nd = pose.dN_ds * sd;
   Vec3<S> rhs;
   for (int i = 0; i < 3; ++i)
@@ -277,7 +277,7 @@ void normal_acceleration(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec
 }
 
 template <class S>
-void joint_acceleration(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3<S>& sdd, const Vec3<S>& thetad,
+void joint_acceleration(const CarpalPose<S>& pose, const In3<S>& sd, const In3<S>& sdd, const In3<S>& thetad,
                         Vec3<S>& thetadd) noexcept {
   const Vec3<S> Nd = pose.dN_ds * sd;
   const Vec3<S> r = pose.G_s * sdd;
@@ -287,7 +287,7 @@ void joint_acceleration(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3
 
 // Tool-space rates (alpha, beta, p_d) to s rates; defined for every beta (signed).
 template <class S>
-void normal_rates_from_tool(const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& xdd, Vec3<S>& sd,
+void normal_rates_from_tool(const In3<S>& x, const In3<S>& xd, const In3<S>& xdd, Vec3<S>& sd,
                             Vec3<S>& sdd) noexcept {
   using std::cos;
   using std::sin;
@@ -301,7 +301,7 @@ void normal_rates_from_tool(const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& 
 
 // The inverse: Singular at beta = 0 where alpha is undefined (Eqs. 5.22-5.23, corrected).
 template <class S>
-Status tool_rates_from_normal(const CarpalPose<S>& pose, const Vec3<S>& sd, const Vec3<S>& sdd, Vec3<S>& xd,
+Status tool_rates_from_normal(const CarpalPose<S>& pose, const In3<S>& sd, const In3<S>& sdd, Vec3<S>& xd,
                               Vec3<S>& xdd, const S& min_sin_half_beta = S(1e-6)) noexcept {
   using std::cos;
   using std::sin;
@@ -322,7 +322,7 @@ Status tool_rates_from_normal(const CarpalPose<S>& pose, const Vec3<S>& sd, cons
 template <class S>
 void plate_motion(CarpalMotion<S>& mo) noexcept {
   const CarpalPose<S>& P = mo.pose;
-  const Vec3<S>& N = P.normal;
+  const In3<S>& N = P.normal;
   mo.Nd = P.dN_ds * mo.sd;
   const S kappa = -mo.Nd.squaredNorm() / N.z();
   mo.Ndd = P.dN_ds * mo.sdd + Vec3<S>(S(0), S(0), kappa);
@@ -335,14 +335,14 @@ void plate_motion(CarpalMotion<S>& mo) noexcept {
 }
 
 template <class S>
-bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept {
+bool finite_state(const In3<S>& a, const In3<S>& b, const In3<S>& c) noexcept {
   return pardyn::detail::all_finite(a) && pardyn::detail::all_finite(b) && pardyn::detail::all_finite(c);
 }
 
 // Full motion from a joint state (th, thd, thdd).
 template <class S>
-Status motion_from_joints(const CarpalModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
-                          const Vec3<S>& thetadd, CarpalMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+Status motion_from_joints(const CarpalModel<S>& m, const In3<S>& theta, const In3<S>& thetad,
+                          const In3<S>& thetadd, CarpalMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
   mo = CarpalMotion<S>();
   if (!finite_state(theta, thetad, thetadd)) return Status::NonFiniteInput;
   Status st = forward_kinematics(m, theta, mo.pose, tol);
@@ -358,7 +358,7 @@ Status motion_from_joints(const CarpalModel<S>& m, const Vec3<S>& theta, const V
 
 // Full motion from a tool-space state x = (alpha, beta, p_d) and its rates.
 template <class S>
-Status motion_from_tool(const CarpalModel<S>& m, const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& xdd,
+Status motion_from_tool(const CarpalModel<S>& m, const In3<S>& x, const In3<S>& xd, const In3<S>& xdd,
                         CarpalMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
   mo = CarpalMotion<S>();
   if (!finite_state(x, xd, xdd)) return Status::NonFiniteInput;

@@ -11,6 +11,11 @@ namespace pardyn {
 template <class S> using Vec3 = Eigen::Matrix<S, 3, 1>;
 template <class S> using Mat3 = Eigen::Matrix<S, 3, 3>;
 
+// Input vectors of a kernel are taken as In3<S> so that the scalar is deduced from the
+// model alone and callers may pass Eigen expressions (Vec3d::Zero(), a + b, ...).
+template <class T> struct NonDeduced { using type = T; };
+template <class S> using In3 = typename NonDeduced<Vec3<S>>::type;
+
 namespace detail {
 
 // True when every coefficient is finite. Works for any Eigen scalar (NaN != NaN, and

@@ -2,6 +2,7 @@
 // Delta inverse dynamics entry points and the traits that plug the Delta into the generic
 // joint-space kernels (core/joint_space.hpp).
 #include "pardyn/core/joint_space.hpp"
+#include "pardyn/delta/energy.hpp"
 #include "pardyn/delta/lagrange.hpp"
 #include "pardyn/delta/newton_euler.hpp"
 #include "pardyn/delta/virtual_work.hpp"
@@ -28,14 +29,14 @@ void efforts(const DeltaModel<S>& m, const DeltaMotion<S>& mo, const DynamicsOpt
 
 // Actuator torques for a platform state (p, pd, pdd).
 template <class S>
-Status inverse_dynamics(const DeltaModel<S>& m, const Vec3<S>& p, const Vec3<S>& pd, const Vec3<S>& pdd,
+Status inverse_dynamics(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& pd, const In3<S>& pdd,
                         Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
   if (!opt.forearm.valid()) { tau.setZero(); return Status::InvalidParameters; }
   DeltaMotion<S> mo;
   const Status st = motion_from_platform(m, p, pd, pdd, mo, opt.tol);
   if (!ok(st)) { tau.setZero(); return st; }
   efforts(m, mo, opt, tau);
-  return Status::Ok;
+  return pardyn::detail::finite_or_zero(tau);
 }
 
 // Traits for the generic joint-space kernels: configuration = forward kinematics + factors.
@@ -66,30 +67,41 @@ struct DeltaTraits {
     body_motion(m, mo);
     delta::efforts(m, mo, opt, tau);
   }
+
+  // Optional part of the contract, used by the simulator and the generic tests.
+  static S kinetic_energy(const Model& m, const Configuration& pose, const JointVector& thetad,
+                          const Options& opt) noexcept {
+    Vec3<S> pd;
+    platform_velocity(pose, thetad, pd);
+    return delta::kinetic_energy(m, pose, thetad, pd, opt.forearm);
+  }
+  static S potential_energy(const Model& m, const Configuration& pose, const Options& opt) noexcept {
+    return delta::potential_energy(m, pose, opt.forearm);
+  }
 };
 
 // Convenience wrappers with the Delta's types spelled out.
 template <class S>
-Status inverse_dynamics_joint(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
-                              const Vec3<S>& thetadd, Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
+Status inverse_dynamics_joint(const DeltaModel<S>& m, const In3<S>& theta, const In3<S>& thetad,
+                              const In3<S>& thetadd, Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::inverse_dynamics_joint<DeltaTraits<S>>(m, theta, thetad, thetadd, tau, opt);
 }
 template <class S>
-Status mass_matrix(const DeltaModel<S>& m, const Vec3<S>& theta, Mat3<S>& M, const DynamicsOptions<S>& opt = {}) noexcept {
+Status mass_matrix(const DeltaModel<S>& m, const In3<S>& theta, Mat3<S>& M, const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::mass_matrix<DeltaTraits<S>>(m, theta, M, opt);
 }
 template <class S>
-Status bias(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad, Vec3<S>& h,
+Status bias(const DeltaModel<S>& m, const In3<S>& theta, const In3<S>& thetad, Vec3<S>& h,
             const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::bias<DeltaTraits<S>>(m, theta, thetad, h, opt);
 }
 template <class S>
-Status gravity_torques(const DeltaModel<S>& m, const Vec3<S>& theta, Vec3<S>& tau_g,
+Status gravity_torques(const DeltaModel<S>& m, const In3<S>& theta, Vec3<S>& tau_g,
                        const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::gravity_torques<DeltaTraits<S>>(m, theta, tau_g, opt);
 }
 template <class S>
-Status forward_dynamics(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad, const Vec3<S>& tau,
+Status forward_dynamics(const DeltaModel<S>& m, const In3<S>& theta, const In3<S>& thetad, const In3<S>& tau,
                         Vec3<S>& thetadd, const DynamicsOptions<S>& opt = {}) noexcept {
   return pardyn::forward_dynamics<DeltaTraits<S>>(m, theta, thetad, tau, thetadd, opt);
 }

@@ -55,9 +55,9 @@ void zero_pose(DeltaPose<S>& pose) noexcept { pose = DeltaPose<S>(); }
 
 // Fills the leg vectors for a known angle (cos, sin) and platform position.
 template <class S>
-void fill_leg(const DeltaModel<S>& m, int i, const Vec3<S>& p, const S& c, const S& s, LegPose<S>& leg) noexcept {
+void fill_leg(const DeltaModel<S>& m, int i, const In3<S>& p, const S& c, const S& s, LegPose<S>& leg) noexcept {
   const auto& q = m.params();
-  const Vec3<S>& e = m.e(i);
+  const In3<S>& e = m.e(i);
   leg.cos_theta = c;
   leg.sin_theta = s;
   leg.arm = q.L * Vec3<S>(c * e.x(), c * e.y(), -s);
@@ -85,7 +85,7 @@ S serial_measure(const DeltaModel<S>& m, DeltaPose<S>& pose) noexcept {
 // acos(K / sqrt(a^2 + c^2)) in leg coordinates), computed without acos: with
 // D = sqrt(a^2 + c^2 - K^2), cos th = (a K - c D) / rho^2, sin th = -(c K + a D) / rho^2.
 template <class S>
-Status inverse_kinematics(const DeltaModel<S>& m, const Vec3<S>& p, DeltaPose<S>& pose) noexcept {
+Status inverse_kinematics(const DeltaModel<S>& m, const In3<S>& p, DeltaPose<S>& pose) noexcept {
   using std::atan2;
   using std::sqrt;
   if (!pardyn::detail::all_finite(p)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
@@ -111,7 +111,7 @@ Status inverse_kinematics(const DeltaModel<S>& m, const Vec3<S>& p, DeltaPose<S>
 
 // Joint angles only.
 template <class S>
-Status inverse_kinematics(const DeltaModel<S>& m, const Vec3<S>& p, Vec3<S>& theta) noexcept {
+Status inverse_kinematics(const DeltaModel<S>& m, const In3<S>& p, Vec3<S>& theta) noexcept {
   DeltaPose<S> pose;
   const Status st = inverse_kinematics(m, p, pose);
   theta = pose.theta;
@@ -122,7 +122,7 @@ Status inverse_kinematics(const DeltaModel<S>& m, const Vec3<S>& p, Vec3<S>& the
 // C_i = E_i - r e_i. Their centres' circumcentre X and the plane normal nrm give
 // p = X -+ sqrt(l^2 - |X - C_0|^2) nrm/|nrm|; the root below the base plane is taken.
 template <class S>
-Status forward_kinematics(const DeltaModel<S>& m, const Vec3<S>& theta, DeltaPose<S>& pose) noexcept {
+Status forward_kinematics(const DeltaModel<S>& m, const In3<S>& theta, DeltaPose<S>& pose) noexcept {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -152,7 +152,7 @@ Status forward_kinematics(const DeltaModel<S>& m, const Vec3<S>& theta, DeltaPos
 }
 
 template <class S>
-Status forward_kinematics(const DeltaModel<S>& m, const Vec3<S>& theta, Vec3<S>& p) noexcept {
+Status forward_kinematics(const DeltaModel<S>& m, const In3<S>& theta, Vec3<S>& p) noexcept {
   DeltaPose<S> pose;
   const Status st = forward_kinematics(m, theta, pose);
   p = pose.p;
@@ -166,7 +166,9 @@ Status factorize(const DeltaModel<S>& m, DeltaPose<S>& pose, const Tolerances<S>
   for (int i = 0; i < 3; ++i) N.col(i) = pose.legs[i].rod;
   const Status par = pardyn::detail::inverse3(N, tol.min_parallel, pose.rods_inv, pose.parallel_measure);
   pose.parallel_measure = pardyn::detail::abs_value(pose.parallel_measure);
-  if (detail::serial_measure(m, pose) < tol.min_serial) return Status::Singular;
+  // !(x >= tol) also refuses a NaN measure or tolerance; an exact zero is always singular.
+  const S serial = detail::serial_measure(m, pose);
+  if (!(serial >= tol.min_serial) || !(serial > S(0))) return Status::Singular;
   return par;
 }
 
@@ -177,7 +179,7 @@ void jacobian(const DeltaPose<S>& pose, Mat3<S>& J) noexcept {
 }
 
 template <class S>
-Status jacobian(const DeltaModel<S>& m, const Vec3<S>& p, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
+Status jacobian(const DeltaModel<S>& m, const In3<S>& p, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
   DeltaPose<S> pose;
   Status st = inverse_kinematics(m, p, pose);
   if (ok(st)) st = factorize(m, pose, tol);
@@ -188,13 +190,13 @@ Status jacobian(const DeltaModel<S>& m, const Vec3<S>& p, Mat3<S>& J, const Tole
 
 // Joint rates from a platform velocity: thetad_i = n_i . pd / d_i.
 template <class S>
-void joint_velocity(const DeltaPose<S>& pose, const Vec3<S>& pd, Vec3<S>& thetad) noexcept {
+void joint_velocity(const DeltaPose<S>& pose, const In3<S>& pd, Vec3<S>& thetad) noexcept {
   for (int i = 0; i < 3; ++i) thetad(i) = pose.legs[i].rod.dot(pd) / pose.legs[i].lever;
 }
 
 // Platform velocity from joint rates: N^T pd = d o thetad.
 template <class S>
-void platform_velocity(const DeltaPose<S>& pose, const Vec3<S>& thetad, Vec3<S>& pd) noexcept {
+void platform_velocity(const DeltaPose<S>& pose, const In3<S>& thetad, Vec3<S>& pd) noexcept {
   Vec3<S> rhs;
   for (int i = 0; i < 3; ++i) rhs(i) = pose.legs[i].lever * thetad(i);
   pd = pose.rods_inv.transpose() * rhs;
@@ -203,13 +205,13 @@ void platform_velocity(const DeltaPose<S>& pose, const Vec3<S>& thetad, Vec3<S>&
 // The velocity-product term of leg i's second-order closure: with w = pd - t thetad,
 // n . pdd - d thetadd = -(|w|^2 + thetad^2 n . (E - A)).
 template <class S>
-S closure_bias(const LegPose<S>& leg, const Vec3<S>& pd, const S& thetad) noexcept {
+S closure_bias(const LegPose<S>& leg, const In3<S>& pd, const S& thetad) noexcept {
   const Vec3<S> w = pd - leg.tangent * thetad;
   return -(w.squaredNorm() + thetad * thetad * leg.rod.dot(leg.arm));
 }
 
 template <class S>
-void joint_acceleration(const DeltaPose<S>& pose, const Vec3<S>& pd, const Vec3<S>& pdd, const Vec3<S>& thetad,
+void joint_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>& pdd, const In3<S>& thetad,
                         Vec3<S>& thetadd) noexcept {
   for (int i = 0; i < 3; ++i) {
     const LegPose<S>& leg = pose.legs[i];
@@ -218,8 +220,8 @@ void joint_acceleration(const DeltaPose<S>& pose, const Vec3<S>& pd, const Vec3<
 }
 
 template <class S>
-void platform_acceleration(const DeltaPose<S>& pose, const Vec3<S>& pd, const Vec3<S>& thetad,
-                           const Vec3<S>& thetadd, Vec3<S>& pdd) noexcept {
+void platform_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>& thetad,
+                           const In3<S>& thetadd, Vec3<S>& pdd) noexcept {
   Vec3<S> rhs;
   for (int i = 0; i < 3; ++i) rhs(i) = pose.legs[i].lever * thetadd(i) + closure_bias(pose.legs[i], pd, thetad(i));
   pdd = pose.rods_inv.transpose() * rhs;
@@ -239,6 +241,20 @@ void body_motion(const DeltaModel<S>& m, DeltaMotion<S>& mo) noexcept {
   }
 }
 
+// Finite inputs can still overflow (huge rates): a non-finite motion is reset to zero and
+// reported as NonFiniteInput, never returned as Ok (docs/robustness.md).
+template <class S>
+Status finite_or_reset(DeltaMotion<S>& mo) noexcept {
+  using pardyn::detail::all_finite;
+  bool f = all_finite(mo.pd) && all_finite(mo.pdd) && all_finite(mo.thetad) && all_finite(mo.thetadd);
+  for (int i = 0; i < 3; ++i)
+    f = f && all_finite(mo.elbow_vel[i]) && all_finite(mo.elbow_acc[i]) && all_finite(mo.forearm_omega[i]) &&
+        all_finite(mo.forearm_alpha[i]);
+  if (f) return Status::Ok;
+  mo = DeltaMotion<S>();
+  return Status::NonFiniteInput;
+}
+
 template <class S>
 bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept {
   return pardyn::detail::all_finite(a) && pardyn::detail::all_finite(b) && pardyn::detail::all_finite(c);
@@ -246,7 +262,7 @@ bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept
 
 // Full motion from a platform state (p, pd, pdd).
 template <class S>
-Status motion_from_platform(const DeltaModel<S>& m, const Vec3<S>& p, const Vec3<S>& pd, const Vec3<S>& pdd,
+Status motion_from_platform(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& pd, const In3<S>& pdd,
                             DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
   mo = DeltaMotion<S>();
   if (!finite_state(p, pd, pdd)) return Status::NonFiniteInput;
@@ -258,13 +274,13 @@ Status motion_from_platform(const DeltaModel<S>& m, const Vec3<S>& p, const Vec3
   joint_velocity(mo.pose, pd, mo.thetad);
   joint_acceleration(mo.pose, pd, pdd, mo.thetad, mo.thetadd);
   body_motion(m, mo);
-  return Status::Ok;
+  return finite_or_reset(mo);
 }
 
 // Full motion from a joint state (theta, thetad, thetadd).
 template <class S>
-Status motion_from_joints(const DeltaModel<S>& m, const Vec3<S>& theta, const Vec3<S>& thetad,
-                          const Vec3<S>& thetadd, DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+Status motion_from_joints(const DeltaModel<S>& m, const In3<S>& theta, const In3<S>& thetad,
+                          const In3<S>& thetadd, DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
   mo = DeltaMotion<S>();
   if (!finite_state(theta, thetad, thetadd)) return Status::NonFiniteInput;
   Status st = forward_kinematics(m, theta, mo.pose);
@@ -275,7 +291,7 @@ Status motion_from_joints(const DeltaModel<S>& m, const Vec3<S>& theta, const Ve
   platform_velocity(mo.pose, thetad, mo.pd);
   platform_acceleration(mo.pose, mo.pd, thetad, thetadd, mo.pdd);
   body_motion(m, mo);
-  return Status::Ok;
+  return finite_or_reset(mo);
 }
 
 }  // namespace delta

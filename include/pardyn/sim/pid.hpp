@@ -1,0 +1,120 @@
+#pragma once
+// Discrete per-joint PID with a filtered derivative, anti-windup and output saturation
+// (docs/simulation.md, "PID"). Continuous law it samples, per joint:
+//   u = kp e + ki int(e) + D,   D(s) = kd n s / (s + n) e(s)     (Simulink's parallel form)
+// Discretization at period dt: the integral by forward Euler, the derivative filter by
+// backward Euler (stable for every n dt), d_k = (d_{k-1} + kd n (e_k - e_{k-1})) / (1 + n dt).
+// The first update after reset() takes e_{-1} = e_0 (no derivative kick from the initial state).
+#include "pardyn/sim/state.hpp"
+
+namespace pardyn {
+namespace sim {
+
+enum class AntiWindup {
+  Clamping,         // conditional integration: hold the integral while the output saturates outward
+  BackCalculation,  // integrate ki e + kaw (u_sat - u)
+};
+
+template <class S, int N>
+struct PidGains {
+  using Vec = Vector<S, N>;
+  Vec kp = Vec::Zero(), ki = Vec::Zero(), kd = Vec::Zero();
+  Vec n = Vec::Constant(S(100));       // derivative filter coefficient [1/s], > 0
+  Vec u_max = Vec::Constant(S(1e30));  // output saturation, |u| <= u_max
+  AntiWindup anti_windup = AntiWindup::Clamping;
+  Vec kaw = Vec::Zero();               // back-calculation gain [1/s]
+
+  static PidGains uniform(const S& kp_, const S& ki_, const S& kd_, const S& n_, const S& u_max_) noexcept {
+    PidGains g;
+    g.kp.setConstant(kp_);
+    g.ki.setConstant(ki_);
+    g.kd.setConstant(kd_);
+    g.n.setConstant(n_);
+    g.u_max.setConstant(u_max_);
+    return g;
+  }
+};
+
+template <class S, int N>
+class Pid {
+ public:
+  using Vec = Vector<S, N>;
+
+  static Status create(const PidGains<S, N>& g, const S& dt, Pid& out) noexcept {
+    const bool finite = pardyn::detail::all_finite(g.kp) && pardyn::detail::all_finite(g.ki) && pardyn::detail::all_finite(g.kd) &&
+                        pardyn::detail::all_finite(g.n) && pardyn::detail::all_finite(g.kaw) && pardyn::detail::is_finite(dt);
+    if (!finite) return Status::NonFiniteInput;
+    if (!(dt > S(0))) return Status::InvalidParameters;
+    for (int i = 0; i < N; ++i)
+      if (!(g.n(i) > S(0)) || !(g.u_max(i) > S(0)) || !(g.kaw(i) >= S(0))) return Status::InvalidParameters;
+    out.g_ = g;
+    out.dt_ = dt;
+    out.reset();
+    return Status::Ok;
+  }
+
+  void reset() noexcept {
+    integral_.setZero();
+    deriv_.setZero();
+    prev_error_.setZero();
+    primed_ = false;
+  }
+
+  // One sample: error e = reference - measurement; returns the saturated output.
+  void update(const Vec& e, Vec& u) noexcept {
+    if (!primed_) { prev_error_ = e; primed_ = true; }
+    for (int i = 0; i < N; ++i) {
+      const S nd = g_.n(i) * dt_;
+      deriv_(i) = (deriv_(i) + g_.kd(i) * g_.n(i) * (e(i) - prev_error_(i))) / (S(1) + nd);
+      const S raw = g_.kp(i) * e(i) + integral_(i) + deriv_(i);
+      const S lim = g_.u_max(i);
+      const S sat = raw > lim ? lim : (raw < -lim ? -lim : raw);
+      u(i) = sat;
+      const S di = g_.ki(i) * e(i);
+      if (g_.anti_windup == AntiWindup::BackCalculation) {
+        integral_(i) += dt_ * (di + g_.kaw(i) * (sat - raw));
+      } else {
+        const bool outward = (raw > lim && di > S(0)) || (raw < -lim && di < S(0));
+        if (!outward) integral_(i) += dt_ * di;
+      }
+    }
+    prev_error_ = e;
+  }
+
+  const Vec& integral() const noexcept { return integral_; }
+  // Presets the integral term (e.g. to the holding command of a robot at rest, for a
+  // bumpless start).
+  void set_integral(const Vec& v) noexcept { integral_ = v; }
+  const PidGains<S, N>& gains() const noexcept { return g_; }
+  const S& period() const noexcept { return dt_; }
+
+ private:
+  PidGains<S, N> g_;
+  S dt_ = S(1e-3);
+  Vec integral_ = Vec::Zero(), deriv_ = Vec::Zero(), prev_error_ = Vec::Zero();
+  bool primed_ = false;
+};
+
+// The runner's controller interface around a PID on the joint position error:
+//   Status update(t, q, qd, reference, command).
+template <class S, int N>
+class PidController {
+ public:
+  using Vec = Vector<S, N>;
+  static Status create(const PidGains<S, N>& g, const S& dt, PidController& out) noexcept {
+    return Pid<S, N>::create(g, dt, out.pid_);
+  }
+  void reset() noexcept { pid_.reset(); }
+  Status update(const S& /*t*/, const Vec& q, const Vec& /*qd*/, const JointReference<S, N>& ref, Vec& command) noexcept {
+    pid_.update(ref.q - q, command);
+    return Status::Ok;
+  }
+  const Pid<S, N>& pid() const noexcept { return pid_; }
+  Pid<S, N>& pid() noexcept { return pid_; }
+
+ private:
+  Pid<S, N> pid_;
+};
+
+}  // namespace sim
+}  // namespace pardyn

@@ -1,0 +1,4 @@
+pardyn_add_gtest(test_delta_kinematics test_delta_kinematics.cpp)
+pardyn_add_gtest(test_delta_dynamics test_delta_dynamics.cpp)
+pardyn_add_gtest(test_delta_reference test_delta_reference.cpp)
+pardyn_add_gtest(test_delta_allocations test_delta_allocations.cpp ../common/alloc_counter.cpp)
