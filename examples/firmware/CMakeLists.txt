@@ -1,0 +1,106 @@
+# pardyn firmware example: a bare-metal Cortex-M program, built with a cross toolchain:
+#   cmake -S examples/firmware -B build-fw-m4f -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/cortex-m4f.cmake
+#   cmake --build build-fw-m4f
+# (cortex-m7.cmake for the double-precision Cortex-M7 build). docs/embedded.md explains it.
+# The host build's examples/ folder adds every examples/<dir>/CMakeLists.txt; this one is
+# a project of its own and does nothing there.
+if(NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  return()
+endif()
+cmake_minimum_required(VERSION 3.16)
+project(pardyn_firmware LANGUAGES C CXX ASM)
+
+if(NOT CMAKE_CROSSCOMPILING OR NOT PARDYN_ARM_TARGET)
+  message(FATAL_ERROR "examples/firmware is a cross build: configure it with "
+                      "-DCMAKE_TOOLCHAIN_FILE=<pardyn>/cmake/toolchains/cortex-m4f.cmake (or cortex-m7.cmake)")
+endif()
+
+get_filename_component(PARDYN_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXECUTABLE_SUFFIX .elf)
+
+# Per target: the scalar, the QEMU board, the linker script.
+if(PARDYN_ARM_TARGET STREQUAL "cortex-m4f")
+  set(PARDYN_FW_SCALAR float)
+  set(PARDYN_FW_BOARD mps2-an386)
+elseif(PARDYN_ARM_TARGET STREQUAL "cortex-m7")
+  set(PARDYN_FW_SCALAR double)
+  set(PARDYN_FW_BOARD mps2-an500)
+else()
+  message(FATAL_ERROR "unknown PARDYN_ARM_TARGET '${PARDYN_ARM_TARGET}'")
+endif()
+set(PARDYN_FW_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/ld/${PARDYN_FW_BOARD}.ld)
+
+# The firmware's compile and link settings, shared by every program below.
+add_library(pardyn_fw_settings INTERFACE)
+target_include_directories(pardyn_fw_settings INTERFACE ${PARDYN_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pardyn_fw_settings INTERFACE Eigen3::Eigen)
+target_compile_definitions(pardyn_fw_settings INTERFACE
+  PARDYN_FW_SCALAR=${PARDYN_FW_SCALAR} PARDYN_FW_TARGET="${PARDYN_ARM_TARGET}")
+target_compile_options(pardyn_fw_settings INTERFACE
+  -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<STREQUAL:${PARDYN_FW_SCALAR},float>:-Wdouble-promotion>
+  -fno-math-errno        # sqrt becomes the FPU's vsqrt, without a libm call for errno
+  -fstack-usage -fcallgraph-info=su)  # .su / .ci files for tools: stack_report.py
+target_link_options(pardyn_fw_settings INTERFACE
+  -nostartfiles -T${PARDYN_FW_LINKER_SCRIPT} -L${CMAKE_CURRENT_SOURCE_DIR}/ld -Wl,--no-warn-rwx-segments)
+
+# Compiled once, linked into every program: the startup code and markers, the kernels.
+add_library(pardyn_fw_runtime OBJECT startup.c markers.cpp)
+target_link_libraries(pardyn_fw_runtime PUBLIC pardyn_fw_settings)
+add_library(pardyn_fw_kernels OBJECT kernels.cpp)
+target_link_libraries(pardyn_fw_kernels PUBLIC pardyn_fw_settings)
+
+# The example firmware.
+add_executable(pardyn_firmware main.cpp)
+target_link_libraries(pardyn_firmware PRIVATE pardyn_fw_runtime pardyn_fw_kernels)
+target_link_options(pardyn_firmware PRIVATE -Wl,-Map=pardyn_firmware.map)
+set_target_properties(pardyn_firmware PROPERTIES LINK_DEPENDS
+  "${PARDYN_FW_LINKER_SCRIPT};${CMAKE_CURRENT_SOURCE_DIR}/ld/sections.ld")
+
+# Size probes: one tiny firmware per kernel (probe.cpp).
+set(PARDYN_FW_PROBES "none=0;model=8;delta_inverse_kinematics=1;delta_forward_kinematics=2;delta_inverse_dynamics=3;delta_inverse_dynamics_joint=4;delta_forward_dynamics=5;delta_all=9")
+set(_probe_targets "")
+foreach(entry ${PARDYN_FW_PROBES})
+  string(REPLACE "=" ";" kv ${entry})
+  list(GET kv 0 name)
+  list(GET kv 1 id)
+  add_executable(probe_${name} probe.cpp)
+  target_link_libraries(probe_${name} PRIVATE pardyn_fw_runtime pardyn_fw_kernels)
+  target_compile_definitions(probe_${name} PRIVATE PARDYN_FW_PROBE=${id})
+  list(APPEND _probe_targets probe_${name})
+endforeach()
+
+# No soft-double helper may reach the single-precision build (an FPU-less double
+# operation would cost ~100x): the check runs after every link of a float program.
+if(PARDYN_FW_SCALAR STREQUAL "float")
+  foreach(t pardyn_firmware ${_probe_targets})
+    add_custom_command(TARGET ${t} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${t}>
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_soft_double.cmake
+      VERBATIM)
+  endforeach()
+endif()
+
+# Purpose-built bad code for the no-heap guard test; never part of `all`.
+foreach(variant malloc=1 vector=2)
+  string(REPLACE "=" ";" kv ${variant})
+  list(GET kv 0 name)
+  list(GET kv 1 id)
+  add_executable(bad_heap_${name} EXCLUDE_FROM_ALL bad_heap.cpp)
+  target_link_libraries(bad_heap_${name} PRIVATE pardyn_fw_runtime)
+  target_compile_definitions(bad_heap_${name} PRIVATE PARDYN_FW_BAD_HEAP=${id})
+endforeach()
+
+file(WRITE ${CMAKE_BINARY_DIR}/firmware_info.cmake
+  "set(PARDYN_FW_BOARD ${PARDYN_FW_BOARD})\nset(PARDYN_FW_SCALAR ${PARDYN_FW_SCALAR})\nset(PARDYN_ARM_TARGET ${PARDYN_ARM_TARGET})\n")

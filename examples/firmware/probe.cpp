@@ -1,0 +1,57 @@
+// A firmware that calls one kernel (PARDYN_FW_PROBE) and nothing else: its size minus the
+// size of the probe that calls none is the flash that kernel costs (docs/embedded.md).
+// PARDYN_FW_PROBE: 0 nothing at all, 8 the model only (DeltaModel::create), and the model
+// plus 1 inverse kinematics, 2 forward kinematics, 3 inverse dynamics, 4 joint-space
+// inverse dynamics, 5 forward dynamics, 9 all five Delta kernels.
+#include "kernels.hpp"
+
+#ifndef PARDYN_FW_PROBE
+#define PARDYN_FW_PROBE 0
+#endif
+
+extern "C" void SysTick_Handler() {}
+
+namespace {
+// volatile: the inputs are unknown to the compiler, so nothing is folded away.
+volatile pardyn_fw::Scalar g_in[9];
+volatile pardyn_fw::Scalar g_out[3];
+volatile int g_status;
+
+pardyn_fw::Vec3 input(int k) noexcept {
+  const pardyn_fw::Scalar x = g_in[3 * k], y = g_in[3 * k + 1], z = g_in[3 * k + 2];
+  return pardyn_fw::Vec3(x, y, z);
+}
+}  // namespace
+
+int main() {
+  const pardyn_fw::Vec3 a = input(0), b = input(1), c = input(2);
+  pardyn_fw::Vec3 out = pardyn_fw::Vec3::Zero();
+  int st = 0;
+#if PARDYN_FW_PROBE != 0
+  pardyn_fw::DeltaModel model;
+  pardyn::delta::DeltaParams<pardyn_fw::Scalar> params;
+  const pardyn_fw::Scalar payload = g_in[0];
+  params.mP = payload;  // a payload known only at run time
+  st += static_cast<int>(pardyn_fw::DeltaModel::create(params, model));
+  out(0) = model.arm_inertia() + model.e(1).x();
+#endif
+(void)a; (void)b; (void)c;
+#if PARDYN_FW_PROBE == 1 || PARDYN_FW_PROBE == 9
+  st += static_cast<int>(pardyn_fw::delta_inverse_kinematics(model, a, out));
+#endif
+#if PARDYN_FW_PROBE == 2 || PARDYN_FW_PROBE == 9
+  st += static_cast<int>(pardyn_fw::delta_forward_kinematics(model, a, out));
+#endif
+#if PARDYN_FW_PROBE == 3 || PARDYN_FW_PROBE == 9
+  st += static_cast<int>(pardyn_fw::delta_inverse_dynamics(model, a, b, c, out));
+#endif
+#if PARDYN_FW_PROBE == 4 || PARDYN_FW_PROBE == 9
+  st += static_cast<int>(pardyn_fw::delta_inverse_dynamics_joint(model, a, b, c, out));
+#endif
+#if PARDYN_FW_PROBE == 5 || PARDYN_FW_PROBE == 9
+  st += static_cast<int>(pardyn_fw::delta_forward_dynamics(model, a, b, c, out));
+#endif
+  for (int i = 0; i < 3; ++i) g_out[i] = out(i);
+  g_status = st;
+  return 0;
+}
