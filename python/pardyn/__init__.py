@@ -8,4 +8,14 @@ from ._core import Delta
 
 from . import trajectories
 
+
+def _delta_to_mjcf(self, **options):
+    """MJCF (MuJoCo XML) of this robot, loops closed by equality constraints; options as
+    pardyn.engines.to_mjcf (timestep, integrator, solref, solimp, tiny_inertia, p0)."""
+    from .engines import to_mjcf
+    return to_mjcf(self, **options)
+
+
+Delta.to_mjcf = _delta_to_mjcf  # docs/engines.md
+
 __all__ = ["__version__", "Delta", "trajectories"]
