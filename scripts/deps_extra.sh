@@ -7,4 +7,7 @@ EXTRA_APT+=(
 )
 EXTRA_PIP+=(
   pinocchio:pin mujoco:mujoco  # outside engines (docs/engines.md)
+  # Pinocchio's CMake config needs urdfdom_headers (bench/engines/); it has no Python module, so
+  # the "module" checked is the installed distribution.
+  "importlib.metadata;importlib.metadata.distribution('cmeel-urdfdom-headers'):cmeel-urdfdom-headers"
 )
