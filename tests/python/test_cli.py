@@ -1,0 +1,97 @@
+"""python -m pardyn size: outputs agree with the library, errors name the bad field."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import pardyn
+from pardyn.cli import main
+
+
+def run(args, capsys):
+    rc = main(args)
+    out = capsys.readouterr()
+    return rc, out.out, out.err
+
+
+def test_help_explains_every_option():
+    out = subprocess.run([sys.executable, "-m", "pardyn", "size", "--help"], capture_output=True, text=True)
+    assert out.returncode == 0
+    for opt in ("--robot", "--trajectory", "--param", "--payload", "--model", "--method", "--csv", "--plot",
+                "--summary"):
+        assert opt in out.stdout, opt
+
+
+def test_gate_outputs(tmp_path, capsys):
+    csv, png, js = tmp_path / "tau.csv", tmp_path / "tau.png", tmp_path / "sum.json"
+    rc, out, _ = run(["size", "--robot", "brinker2015", "--trajectory", "gate", "--param", "duration=0.4",
+                      "--param", "dt=0.002", "--payload", "0.5", "--csv", str(csv), "--plot", str(png),
+                      "--summary", str(js)], capsys)
+    assert rc == 0 and "peak" in out
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    with open(csv) as f:
+        assert f.readline().strip() == "t,x,y,z,thetad0,thetad1,thetad2,tau0,tau1,tau2"
+    t, p, pd, pdd = pardyn.trajectories.gate(duration=0.4, dt=0.002)
+    robot = pardyn.Delta.brinker2015().with_payload(0.5)
+    tau = robot.inverse_dynamics(p, pd, pdd)
+    assert np.allclose(data[:, 0], t) and np.allclose(data[:, 7:], tau, rtol=1e-12, atol=1e-12)
+    summary = json.loads(js.read_text())
+    assert np.allclose(summary["peak_torque"], np.abs(tau).max(axis=0))
+    assert np.allclose(summary["rms_torque"], np.sqrt((tau**2).mean(axis=0)))
+    assert np.allclose(summary["peak_power"], np.abs(tau * robot.joint_velocity(p, pd)).max(axis=0))
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_json_robot_and_csv_trajectory(tmp_path, capsys):
+    robot = tmp_path / "robot.json"
+    robot.write_text(json.dumps({"R": 0.2, "r": 0.07, "L": 0.35, "l": 0.9, "m1": 0.65, "m2": 0.375, "mP": 2.5,
+                                 "Im": 1e-4}))
+    t, p, pd, pdd = pardyn.trajectories.circle([0, 0, -0.85], 0.1, frequency=1.0, n=401)
+    traj = tmp_path / "traj.csv"
+    np.savetxt(traj, np.column_stack([t, p]), delimiter=",", header="t,x,y,z", comments="")
+    js = tmp_path / "s.json"
+    rc, _, _ = run(["size", "--robot", str(robot), "--trajectory", str(traj), "--model", "A", "--summary", str(js)],
+                   capsys)
+    assert rc == 0
+    ref = pardyn.Delta(R=0.2, r=0.07, L=0.35, l=0.9, m1=0.65, m2=0.375, mP=2.5, Im=1e-4)
+    peak = np.abs(ref.inverse_dynamics(p, pd, pdd, model="A")).max(axis=0)
+    # velocities and accelerations of the CSV come from finite differences
+    assert np.allclose(json.loads(js.read_text())["peak_torque"], peak, rtol=1e-3)
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--robot", "nosuch"], "--robot: 'nosuch' is neither a named robot"),
+    (["--trajectory", "spiral"], "--trajectory: 'spiral' is neither a named trajectory"),
+    (["--trajectory", "gate", "--param", "speed=3"], "unknown parameter 'speed' for trajectory gate"),
+    (["--trajectory", "gate", "--param", "blend=2"], "blend must be in [0, 1)"),
+    (["--trajectory", "gate", "--param", "start=0,0,2"], "unreachable at row 0"),
+    (["--payload", "-1"], "--payload: with_payload: mass must be >= 0"),
+    (["--model", "Z"], "model must be"),
+])
+def test_errors_name_the_bad_field(args, words, capsys):
+    rc, _, err = run(["size"] + args, capsys)
+    assert rc == 2 and words in err, err
+
+
+@pytest.mark.parametrize("content,words", [
+    ({"R": 0.2, "r": 0.07, "L": 0.35, "l": 0.9, "m1": 0.65, "m2": 0.375, "mP": 2.5, "mass": 1}, "unknown field 'mass'"),
+    ({"R": 0.2, "r": 0.07, "L": 0.35, "l": 0.9, "m1": 0.65, "m2": 0.375}, "missing field 'mP'"),
+    ({"R": 0.2, "r": 0.07, "L": 0.35, "l": 0.9, "m1": 0.65, "m2": 0.375, "mP": "heavy"}, "field 'mP' must be a number"),
+    ({"R": -0.2, "r": 0.07, "L": 0.35, "l": 0.9, "m1": 0.65, "m2": 0.375, "mP": 2.5}, "R must be > 0"),
+])
+def test_robot_file_errors(tmp_path, content, words, capsys):
+    f = tmp_path / "bad.json"
+    f.write_text(json.dumps(content))
+    rc, _, err = run(["size", "--robot", str(f)], capsys)
+    assert rc == 2 and words in err, err
+
+
+def test_reads_the_outside_data_file_as_robot(capsys):
+    from conftest import DATA
+    import os
+
+    rc, out, _ = run(["size", "--robot", os.path.join(DATA, "delta_brinker2015_reference.json"), "--param",
+                      "dt=0.005"], capsys)
+    assert rc == 0
