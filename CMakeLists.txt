@@ -17,6 +17,7 @@ option(PARDYN_BUILD_PYTHON "Build the pybind11 extension (used by pip install .)
 option(PARDYN_SANITIZE "Build tests with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(GNUInstallDirs)
 
 add_library(pardyn INTERFACE)
 add_library(pardyn::pardyn ALIAS pardyn)
@@ -26,7 +27,6 @@ target_include_directories(pardyn INTERFACE
 target_link_libraries(pardyn INTERFACE Eigen3::Eigen)
 target_compile_features(pardyn INTERFACE cxx_std_17)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 if(NOT PARDYN_BUILD_PYTHON)
   install(TARGETS pardyn EXPORT pardynTargets)
