@@ -20,8 +20,14 @@ function(pardyn_add_gtest name)
 endfunction()
 
 # Each robot family (and each cross-cutting concern) keeps its tests in its own folder.
+# PARDYN_TEST_DIRS (a list of folder names) restricts the build to some of them.
+set(PARDYN_TEST_DIRS "" CACHE STRING "Only these tests/cpp folders (empty: all)")
 file(GLOB _pardyn_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*)
 foreach(dir ${_pardyn_test_dirs})
+  get_filename_component(_name ${dir} NAME)
+  if(PARDYN_TEST_DIRS AND NOT _name IN_LIST PARDYN_TEST_DIRS)
+    continue()
+  endif()
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
