@@ -84,7 +84,9 @@ endforeach()
 # No soft-double helper may reach the single-precision build (an FPU-less double
 # operation would cost ~100x): the check runs after every link of a float program.
 if(PARDYN_FW_SCALAR STREQUAL "float")
-  foreach(t pardyn_firmware ${_probe_targets})
+  add_executable(bad_soft_double EXCLUDE_FROM_ALL bad_soft_double.cpp)
+  target_link_libraries(bad_soft_double PRIVATE pardyn_fw_runtime)
+  foreach(t pardyn_firmware ${_probe_targets} bad_soft_double)
     add_custom_command(TARGET ${t} POST_BUILD
       COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${t}>
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_soft_double.cmake
@@ -92,7 +94,10 @@ if(PARDYN_FW_SCALAR STREQUAL "float")
   endforeach()
 endif()
 
-# Purpose-built bad code for the no-heap guard test; never part of `all`.
+# Purpose-built bad code for the no-heap guard test; never part of `all`. Each variant is
+# built twice: guarded (the link must fail on the guard's message) and with the guard
+# switched off (PARDYN_ALLOW_HEAP, and `end`, the heap start of newlib's _sbrk): that one
+# must link, which shows that the guard, and nothing else, stops the first.
 foreach(variant malloc=1 vector=2)
   string(REPLACE "=" ";" kv ${variant})
   list(GET kv 0 name)
@@ -100,6 +105,10 @@ foreach(variant malloc=1 vector=2)
   add_executable(bad_heap_${name} EXCLUDE_FROM_ALL bad_heap.cpp)
   target_link_libraries(bad_heap_${name} PRIVATE pardyn_fw_runtime)
   target_compile_definitions(bad_heap_${name} PRIVATE PARDYN_FW_BAD_HEAP=${id})
+  add_executable(bad_heap_${name}_unguarded EXCLUDE_FROM_ALL bad_heap.cpp)
+  target_link_libraries(bad_heap_${name}_unguarded PRIVATE pardyn_fw_runtime)
+  target_compile_definitions(bad_heap_${name}_unguarded PRIVATE PARDYN_FW_BAD_HEAP=${id})
+  target_link_options(bad_heap_${name}_unguarded PRIVATE -Wl,--defsym=PARDYN_ALLOW_HEAP=1 -Wl,--defsym=end=_ebss)
 endforeach()
 
 file(WRITE ${CMAKE_BINARY_DIR}/firmware_info.cmake

@@ -61,8 +61,9 @@ SECTIONS
 
 /* No-heap guard: the link fails if anything pulls in the allocator. newlib's malloc
    family ends in _malloc_r and the _sbrk system call; operator new (_Znwj, _Znaj) calls
-   malloc. tests/cpp/firmware checks that purpose-built bad code trips this. */
-ASSERT(!DEFINED(malloc) && !DEFINED(_malloc_r) && !DEFINED(calloc) && !DEFINED(_calloc_r) &&
+   malloc. tests/cpp/firmware checks that purpose-built bad code trips this (and links
+   once the guard is switched off with --defsym=PARDYN_ALLOW_HEAP=1). */
+ASSERT(DEFINED(PARDYN_ALLOW_HEAP) || (!DEFINED(malloc) && !DEFINED(_malloc_r) && !DEFINED(calloc) && !DEFINED(_calloc_r) &&
        !DEFINED(realloc) && !DEFINED(_realloc_r) && !DEFINED(_sbrk) && !DEFINED(_sbrk_r) &&
-       !DEFINED(_Znwj) && !DEFINED(_Znaj),
+       !DEFINED(_Znwj) && !DEFINED(_Znaj)),
        "pardyn no-heap guard: the firmware links malloc, _malloc_r, _sbrk or operator new")
