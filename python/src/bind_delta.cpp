@@ -39,16 +39,26 @@ template <> const dl::DeltaModel<float>& PyDelta::model<float>() const { return 
   throw py::value_error("Delta: " + name + " " + why + ", got " + py::str(py::float_(value)).cast<std::string>());
 }
 
-double finite_param(const char* name, double v) {
+// A parameter given as any Python number (bool and None refused), checked by name.
+double number(const char* name, const py::handle& o) {
+  if (o.is_none() || py::isinstance<py::bool_>(o) ||
+      !(py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o) || py::hasattr(o, "__float__")))
+    throw py::value_error(std::string("Delta: ") + name + " must be a number, got " + py::repr(o).cast<std::string>());
+  return o.cast<double>();
+}
+double finite_param(const char* name, const py::handle& o) {
+  const double v = number(name, o);
   if (!std::isfinite(v)) bad_param(name, "must be finite", v);
   return v;
 }
-double positive(const char* name, double v) {
-  if (!(finite_param(name, v) > 0)) bad_param(name, "must be > 0", v);
+double positive(const char* name, const py::handle& o) {
+  const double v = finite_param(name, o);
+  if (!(v > 0)) bad_param(name, "must be > 0", v);
   return v;
 }
-double nonnegative(const char* name, double v) {
-  if (!(finite_param(name, v) >= 0)) bad_param(name, "must be >= 0", v);
+double nonnegative(const char* name, const py::handle& o) {
+  const double v = finite_param(name, o);
+  if (!(v >= 0)) bad_param(name, "must be >= 0", v);
   return v;
 }
 
@@ -66,8 +76,9 @@ V3<double> vec3_param(const char* name, const py::object& o) {
   return v;
 }
 
-PyDelta make_delta(double R, double r, double L, double l, double m1, double m2, double mP, py::object c1,
-                   py::object I1, double Im, double mE, py::object gamma, double g, py::object rP, py::object w) {
+PyDelta make_delta(py::object R, py::object r, py::object L, py::object l, py::object m1, py::object m2,
+                   py::object mP, py::object c1, py::object I1, py::object Im, py::object mE, py::object gamma,
+                   py::object g, py::object rP, py::object w) {
   dl::DeltaParams<double> p;
   p.R = positive("R", R);
   p.r = positive("r", r);
@@ -77,9 +88,9 @@ PyDelta make_delta(double R, double r, double L, double l, double m1, double m2,
   p.m2 = nonnegative("m2", m2);
   p.mP = nonnegative("mP", mP);
   dl::apply_default_inertia(p);
-  if (!c1.is_none()) p.c1 = finite_param("c1", c1.cast<double>());
-  if (!I1.is_none()) p.I1 = nonnegative("I1", I1.cast<double>());
-  if (!w.is_none()) p.w = positive("w", w.cast<double>());
+  if (!c1.is_none()) p.c1 = finite_param("c1", c1);
+  if (!I1.is_none()) p.I1 = nonnegative("I1", I1);
+  if (!w.is_none()) p.w = positive("w", w);
   p.Im = nonnegative("Im", Im);
   p.mE = nonnegative("mE", mE);
   p.g0 = nonnegative("g", g);
@@ -387,6 +398,13 @@ py::array_t<double> vec_out(const V3<double>& v) {
   return a;
 }
 
+py::dict to_dict(const PyDelta& d) {
+  const auto& p = d.md.params();
+  return py::dict("R"_a = p.R, "r"_a = p.r, "L"_a = p.L, "l"_a = p.l, "m1"_a = p.m1, "m2"_a = p.m2, "mP"_a = p.mP,
+                  "c1"_a = p.c1, "I1"_a = p.I1, "Im"_a = p.Im, "mE"_a = p.mE, "gamma"_a = vec_out(p.gamma),
+                  "g"_a = p.g0, "rP"_a = vec_out(p.rP), "w"_a = p.w);
+}
+
 }  // namespace
 
 void bind_delta(py::module_& m) {
@@ -398,7 +416,8 @@ gamma (leg azimuths [rad], default i 2 pi / 3), g (gravity magnitude). Keyword-o
 rP (platform centre-of-mass offset), w (parallelogram half width, default r/2).
 Every method takes one state (shape (3,)) or a trajectory (shape (N, 3)).)doc");
   c.def(py::init(&make_delta), "R"_a, "r"_a, "L"_a, "l"_a, "m1"_a, "m2"_a, "mP"_a, "c1"_a = py::none(),
-        "I1"_a = py::none(), "Im"_a = 0.0, "mE"_a = 0.0, "gamma"_a = py::none(), "g"_a = 9.81, py::kw_only(),
+        "I1"_a = py::none(), "Im"_a = py::float_(0.0), "mE"_a = py::float_(0.0), "gamma"_a = py::none(),
+        "g"_a = py::float_(9.81), py::kw_only(),
         "rP"_a = py::none(), "w"_a = py::none());
   c.def_static("brinker2015", [] {
     PyDelta d;
@@ -455,6 +474,12 @@ Every method takes one state (shape (3,)) or a trajectory (shape (N, 3)).)doc");
         "axial, rod_difference (3,), rods_resolved.");
   c.def("lagrange_multipliers", &lagrange_multipliers, "p"_a, "pd"_a, "pdd"_a, "model"_a = "complete",
         "Multipliers lambda_i of the closures |P_i - E_i|^2 - l^2 = 0 [N/m].");
+  c.def("to_dict", &to_dict, "The parameters as a dict of CONVENTIONS names (the constructor's keywords).");
+  c.def(py::pickle([](const PyDelta& d) { return to_dict(d); },
+                   [](const py::dict& kw) {
+                     return make_delta(kw["R"], kw["r"], kw["L"], kw["l"], kw["m1"], kw["m2"], kw["mP"], kw["c1"],
+                                       kw["I1"], kw["Im"], kw["mE"], kw["gamma"], kw["g"], kw["rP"], kw["w"]);
+                   }));
   c.def("__repr__", [](const PyDelta& d) {
     const auto& p = d.md.params();
     return py::str("Delta(R={}, r={}, L={}, l={}, m1={}, m2={}, mP={}, c1={}, I1={}, Im={}, mE={}, g={})")

@@ -147,3 +147,24 @@ def test_internal_forces_balance(brinker):
     assert np.allclose(-F["platform_joint"].sum(axis=0) + brinker.mP * g, brinker.mP * pdd)
     assert np.allclose(F["tau"], brinker.inverse_dynamics(p, pd, pdd))
     assert F["rods_resolved"]
+
+
+def test_non_numbers_raise_value_error():
+    kw = dict(R=0.2, r=0.07, L=0.35, l=0.9, m1=0.65, m2=0.375, mP=2.5)
+    for field, value in (("Im", None), ("R", "0.2"), ("mP", True), ("g", [9.81])):
+        with pytest.raises(ValueError, match="Delta: %s must be a number" % field):
+            pardyn.Delta(**dict(kw, **{field: value}))
+    assert pardyn.Delta(**dict(kw, m1=np.float32(0.65), mP=3)).mP == 3.0
+
+
+def test_to_dict_and_pickle_round_trip(loaded):
+    import pickle
+
+    again = pardyn.Delta(**loaded.to_dict())
+    copy = pickle.loads(pickle.dumps(loaded))
+    p, pd, pdd = np.array([0.02, -0.05, -0.8]), np.array([0.3, 0.1, -0.2]), np.array([2.0, -1.0, 3.0])
+    tau = loaded.inverse_dynamics(p, pd, pdd)
+    assert np.array_equal(again.inverse_dynamics(p, pd, pdd), tau)
+    assert np.array_equal(copy.inverse_dynamics(p, pd, pdd), tau)
+    assert set(loaded.to_dict()) == {"R", "r", "L", "l", "m1", "m2", "mP", "c1", "I1", "Im", "mE", "gamma", "g",
+                                     "rP", "w"}
