@@ -4,4 +4,5 @@
 #include "pardyn/core/status.hpp"
 #include "pardyn/delta.hpp"
 #include "pardyn/rps3.hpp"
+#include "pardyn/sim.hpp"
 #include "pardyn/version.hpp"
