@@ -101,14 +101,24 @@ class DeltaModel {
     return create(q, out);
   }
 
+  // The same robot in scalar T. A parameter can stop being valid in T (a length that
+  // underflows to 0 or a mass that overflows in float): then this overload returns the
+  // failure and leaves `out` unchanged, where cast() below would silently give brinker2015.
   template <class T>
-  DeltaModel<T> cast() const noexcept {
+  Status cast(DeltaModel<T>& out) const noexcept {
     DeltaParams<T> q;
     q.R = T(p_.R); q.r = T(p_.r); q.L = T(p_.L); q.l = T(p_.l); q.gamma = p_.gamma.template cast<T>();
     q.m1 = T(p_.m1); q.m2 = T(p_.m2); q.mP = T(p_.mP); q.c1 = T(p_.c1); q.I1 = T(p_.I1); q.Im = T(p_.Im);
     q.mE = T(p_.mE); q.rP = p_.rP.template cast<T>(); q.w = T(p_.w); q.g0 = T(p_.g0);
+    return DeltaModel<T>::create(q, out);
+  }
+
+  // Convenience form; prefer the Status overload (see above) unless the parameters are
+  // known to be representable in T.
+  template <class T>
+  DeltaModel<T> cast() const noexcept {
     DeltaModel<T> out;
-    (void)DeltaModel<T>::create(q, out);
+    (void)cast(out);
     return out;
   }
 
