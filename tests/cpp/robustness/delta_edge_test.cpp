@@ -407,3 +407,30 @@ TEST(DeltaEdgeDouble, InvalidOptionsAreRejectedOrStillSafe) {
 }
 
 }  // namespace
+
+namespace {
+
+// A robot valid in double whose parameters are not valid in float (r underflows to 0):
+// the Status overload of cast() reports it instead of handing back brinker2015.
+TEST(DeltaEdgeDouble, CastToFloatReportsParametersInvalidInFloat) {
+  using namespace pardyn;
+  using namespace pardyn::delta;
+  DeltaParams<double> q = brinker2015<double>();
+  q.r = 1e-50;
+  q.w = 1e-50;
+  DeltaModel<double> md;
+  ASSERT_EQ(DeltaModel<double>::create(q, md), Status::Ok);
+  DeltaModel<float> mf;
+  EXPECT_EQ(md.cast<float>(mf), Status::InvalidParameters);
+  EXPECT_FLOAT_EQ(mf.params().r, 0.07f) << "out must be left unchanged";
+  q.mP = 1e39;  // overflows float
+  q.r = 0.07;
+  q.w = 0.035;
+  ASSERT_EQ(DeltaModel<double>::create(q, md), Status::Ok);
+  EXPECT_EQ(md.cast<float>(mf), Status::NonFiniteInput);
+  DeltaModel<double> good;
+  EXPECT_EQ(good.cast<float>(mf), Status::Ok);
+  EXPECT_FLOAT_EQ(mf.params().l, 0.9f);
+}
+
+}  // namespace
