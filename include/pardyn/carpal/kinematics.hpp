@@ -335,7 +335,7 @@ void plate_motion(CarpalMotion<S>& mo) noexcept {
 }
 
 template <class S>
-bool finite_state(const In3<S>& a, const In3<S>& b, const In3<S>& c) noexcept {
+bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept {
   return pardyn::detail::all_finite(a) && pardyn::detail::all_finite(b) && pardyn::detail::all_finite(c);
 }
 

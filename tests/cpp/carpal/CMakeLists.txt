@@ -1,0 +1,3 @@
+pardyn_add_gtest(test_carpal_kinematics test_carpal_kinematics.cpp)
+pardyn_add_gtest(test_carpal_dynamics test_carpal_dynamics.cpp)
+pardyn_add_gtest(test_carpal_allocations test_carpal_allocations.cpp ../common/alloc_counter.cpp)
