@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus of the fuzz harnesses (tests/fuzz/corpus/<family>/): a few
+valid states in each input mode, so that the fuzzer starts on the Ok paths. The byte
+layout is the one the harness's Reader consumes (flags byte, then values)."""
+import os
+import struct
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def raw(fmt, values):
+    return b"".join(struct.pack("<" + fmt, v) for v in values)
+
+
+def mapped(values, ranges):
+    out = b""
+    for v, (lo, hi) in zip(values, ranges):
+        u = int(round((v - lo) / (hi - lo) * 65535))
+        out += struct.pack("<H", max(0, min(65535, u)))
+    return out
+
+
+def write(family, name, data):
+    d = os.path.join(HERE, "corpus", family)
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, name), "wb") as f:
+        f.write(data)
+
+
+def delta():
+    # p, pd, pdd, theta, thetad, thetadd, payload (delta_fuzz.cpp reads them in this order)
+    state = [0.05, -0.03, -0.8, 0.3, -0.2, 0.1, 2.0, -1.0, 3.0, 0.4, 0.5, 0.6, 1.0, -2.0, 0.5, 10.0, -5.0, 3.0, 0.5]
+    ranges = [(-1.5, 1.5)] * 3 + [(-10, 10)] * 3 + [(-100, 100)] * 3 + [(-3.2, 3.2)] * 3 + [(-20, 20)] * 3 + \
+             [(-200, 200)] * 3 + [(-1, 10)]
+    params = [0.2, 0.07, 0.35, 0.9, 0.0, 2.0943951, 4.1887902, 0.65, 0.375, 2.5, 0.175, 0.0066, 0.0, 0.0,
+              0.0, 0.0, 0.0, 0.035, 9.81]
+    pranges = [(-0.1, 1.0), (-0.1, 0.5), (-0.1, 1.0), (-0.1, 2.0)] + [(-7, 7)] * 3 + \
+              [(-0.1, 3), (-0.1, 3), (-0.1, 10), (-0.5, 0.5), (-0.01, 0.1), (-0.01, 0.1), (-0.1, 1)] + \
+              [(-0.1, 0.1)] * 3 + [(-0.01, 0.1), (-1, 20)]
+    for method in range(3):
+        write("delta", f"raw_double_method{method}", bytes([2]) + bytes([method]) + raw("d", state))
+        write("delta", f"raw_float_method{method}", bytes([3]) + bytes([method]) + raw("f", state))
+        write("delta", f"mapped_double_method{method}", bytes([0]) + bytes([method]) + mapped(state, ranges))
+    write("delta", "mapped_params_double", bytes([4]) + mapped(params, pranges) + bytes([0]) + mapped(state, ranges))
+    write("delta", "raw_params_float", bytes([7]) + raw("f", params) + bytes([1]) + raw("f", state))
+    # simplified forearm (nu1 = 2/3) and custom tolerances
+    write("delta", "raw_double_modelA_tol", bytes([2]) + bytes([4 | 8]) + raw("d", [2 / 3, 1e-4, 1e-4] + state))
+
+
+if __name__ == "__main__":
+    families = {"delta": delta}
+    for name in (sys.argv[1:] or families):
+        families[name]()
