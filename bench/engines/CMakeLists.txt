@@ -52,9 +52,13 @@ add_custom_command(OUTPUT ${_mjcf}
   DEPENDS ${_exporter_sources} COMMENT "Exporting the Delta to MJCF")
 add_custom_target(engines_mjcf DEPENDS ${_mjcf})
 
+# Pinocchio and MuJoCo are compiled once (engines_cases.cpp: Pinocchio's headers are heavy),
+# pardyn's kernels in a small unit of their own (engines_pardyn.cpp).
+add_library(pardyn_engines_cases STATIC engines_cases.cpp engines_pardyn.cpp)
+target_link_libraries(pardyn_engines_cases PUBLIC pardyn::pardyn pinocchio::pinocchio_headers pardyn_engines_mujoco)
 foreach(name engines_bench engines_instructions)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pardyn::pardyn pinocchio::pinocchio_headers pardyn_engines_mujoco)
+  target_link_libraries(${name} PRIVATE pardyn_engines_cases)
   target_compile_definitions(${name} PRIVATE PARDYN_ENGINES_MJCF="${_mjcf}")
   set_target_properties(${name} PROPERTIES BUILD_RPATH "${_mujoco_dir}")
   add_dependencies(${name} engines_mjcf)

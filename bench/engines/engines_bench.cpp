@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "delta_cases.hpp"
 
@@ -13,16 +14,9 @@ namespace {
 
 using engines::DeltaSample;
 
-struct Fixture {
-  pardyn::delta::DeltaModel<double> model;
-  engines::PinocchioDeltaRoute route{model};
-  engines::MujocoDelta mujoco{PARDYN_ENGINES_MJCF};
-  std::vector<DeltaSample> samples = engines::make_samples(model, route, 256);
-};
-
-Fixture& fixture() {
-  static Fixture f;
-  return f;
+engines::EngineCases& cases() {
+  static engines::EngineCases c(PARDYN_ENGINES_MJCF, 256);
+  return c;
 }
 
 std::string sci(double x) {
@@ -33,47 +27,41 @@ std::string sci(double x) {
 
 // Largest |difference|_inf / |reference|_inf over the samples, for torques and accelerations.
 void report_agreement() {
-  Fixture& f = fixture();
+  engines::EngineCases& c = cases();
   double tau_rel = 0, acc_rel = 0, acc_abs = 0;
-  for (const DeltaSample& s : f.samples) {
-    const Eigen::Vector3d tp = engines::pinocchio_inverse_dynamics(f.route, s);
+  for (const DeltaSample& s : c.samples()) {
+    const Eigen::Vector3d tp = c.pinocchio_inverse_dynamics(s);
     tau_rel = std::max(tau_rel, (tp - s.tau).lpNorm<Eigen::Infinity>() / s.tau.lpNorm<Eigen::Infinity>());
-    const Eigen::Vector3d fd = engines::pardyn_forward_dynamics(f.model, s);
-    const Eigen::Vector3d am = engines::mujoco_forward(f.mujoco, s);
+    const Eigen::Vector3d fd = c.pardyn_forward_dynamics(s);
+    const Eigen::Vector3d am = c.mujoco_forward(s);
     acc_abs = std::max(acc_abs, (am - fd).lpNorm<Eigen::Infinity>());
     acc_rel = std::max(acc_rel, (am - fd).lpNorm<Eigen::Infinity>() / fd.lpNorm<Eigen::Infinity>());
   }
-  benchmark::AddCustomContext("states", std::to_string(f.samples.size()));
+  benchmark::AddCustomContext("states", std::to_string(c.samples().size()));
   benchmark::AddCustomContext("pinocchio_vs_pardyn_tau_max_rel", sci(tau_rel));
   benchmark::AddCustomContext("mujoco_vs_pardyn_thetadd_max_rel", sci(acc_rel));
   benchmark::AddCustomContext("mujoco_vs_pardyn_thetadd_max_abs_rad_s2", sci(acc_abs));
   benchmark::AddCustomContext("mujoco_model", PARDYN_ENGINES_MJCF);
 }
 
-template <class Kernel>
+using Kernel = Eigen::Vector3d (engines::EngineCases::*)(const DeltaSample&);
+
 void run(benchmark::State& state, Kernel kernel) {
-  const std::vector<DeltaSample>& samples = fixture().samples;
+  engines::EngineCases& c = cases();
+  const std::vector<DeltaSample>& samples = c.samples();
   std::size_t i = 0;
   for (auto _ : state) {
-    Eigen::Vector3d out = kernel(samples[i]);
+    Eigen::Vector3d out = (c.*kernel)(samples[i]);
     benchmark::DoNotOptimize(out);
     i = (i + 1) % samples.size();
   }
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_InverseDynamics_pardyn(benchmark::State& st) {
-  run(st, [](const DeltaSample& s) { return engines::pardyn_inverse_dynamics(fixture().model, s); });
-}
-void BM_InverseDynamics_pinocchio(benchmark::State& st) {
-  run(st, [](const DeltaSample& s) { return engines::pinocchio_inverse_dynamics(fixture().route, s); });
-}
-void BM_ForwardDynamics_pardyn(benchmark::State& st) {
-  run(st, [](const DeltaSample& s) { return engines::pardyn_forward_dynamics(fixture().model, s); });
-}
-void BM_ForwardDynamics_mujoco(benchmark::State& st) {
-  run(st, [](const DeltaSample& s) { return engines::mujoco_forward(fixture().mujoco, s); });
-}
+void BM_InverseDynamics_pardyn(benchmark::State& st) { run(st, &engines::EngineCases::pardyn_inverse_dynamics); }
+void BM_InverseDynamics_pinocchio(benchmark::State& st) { run(st, &engines::EngineCases::pinocchio_inverse_dynamics); }
+void BM_ForwardDynamics_pardyn(benchmark::State& st) { run(st, &engines::EngineCases::pardyn_forward_dynamics); }
+void BM_ForwardDynamics_mujoco(benchmark::State& st) { run(st, &engines::EngineCases::mujoco_forward); }
 
 }  // namespace
 

@@ -18,29 +18,23 @@ int main(int argc, char** argv) {
   }
   const char* which = argv[1];
   const int calls = argc > 2 ? std::atoi(argv[2]) : 1000;
-  pardyn::delta::DeltaModel<double> model;
-  engines::PinocchioDeltaRoute route(model);
-  engines::MujocoDelta mujoco(PARDYN_ENGINES_MJCF);
-  const std::vector<engines::DeltaSample> samples = engines::make_samples(model, route, 256);
-  double sink = 0;
-  auto loop = [&](auto kernel) {
-    for (int k = 0; k < 8; ++k) sink += kernel(samples[k % samples.size()]).sum();  // warm caches and lazy init
-    CALLGRIND_TOGGLE_COLLECT;
-    for (int k = 0; k < calls; ++k) sink += kernel(samples[k % samples.size()]).sum();
-    CALLGRIND_TOGGLE_COLLECT;
-  };
-  if (!std::strcmp(which, "pardyn_id")) {
-    loop([&](const engines::DeltaSample& s) { return engines::pardyn_inverse_dynamics(model, s); });
-  } else if (!std::strcmp(which, "pinocchio_id")) {
-    loop([&](const engines::DeltaSample& s) { return engines::pinocchio_inverse_dynamics(route, s); });
-  } else if (!std::strcmp(which, "pardyn_fd")) {
-    loop([&](const engines::DeltaSample& s) { return engines::pardyn_forward_dynamics(model, s); });
-  } else if (!std::strcmp(which, "mujoco_forward")) {
-    loop([&](const engines::DeltaSample& s) { return engines::mujoco_forward(mujoco, s); });
-  } else {
+  engines::EngineCases c(PARDYN_ENGINES_MJCF, 256);
+  using Kernel = Eigen::Vector3d (engines::EngineCases::*)(const engines::DeltaSample&);
+  Kernel kernel = nullptr;
+  if (!std::strcmp(which, "pardyn_id")) kernel = &engines::EngineCases::pardyn_inverse_dynamics;
+  if (!std::strcmp(which, "pinocchio_id")) kernel = &engines::EngineCases::pinocchio_inverse_dynamics;
+  if (!std::strcmp(which, "pardyn_fd")) kernel = &engines::EngineCases::pardyn_forward_dynamics;
+  if (!std::strcmp(which, "mujoco_forward")) kernel = &engines::EngineCases::mujoco_forward;
+  if (!kernel) {
     std::fprintf(stderr, "unknown case %s\n", which);
     return 2;
   }
+  const std::vector<engines::DeltaSample>& samples = c.samples();
+  double sink = 0;
+  for (int k = 0; k < 8; ++k) sink += (c.*kernel)(samples[k % samples.size()]).sum();  // warm caches, lazy init
+  CALLGRIND_TOGGLE_COLLECT;
+  for (int k = 0; k < calls; ++k) sink += (c.*kernel)(samples[k % samples.size()]).sum();
+  CALLGRIND_TOGGLE_COLLECT;
   std::printf("%s calls=%d checksum=%.6g\n", which, calls, sink);
   return 0;
 }
