@@ -3,7 +3,7 @@ the NumPy evaluation of the SymPy reference (docs/performance.md, "Python").
 
     python3 bench/python_bench.py [--sizes 1e3,1e4,1e5,1e6] [--repeat 3] [--markdown]
 
-Each figure is the best of --repeat runs of one call on a whole (N, 3) trajectory, divided by
+Each figure is the CPU time (or with --clock wall the wall time) of the best of --repeat runs of one call on a whole (N, 3) trajectory, divided by
 N. The reference runs in chunks of at most 1e5 points to bound its memory.
 """
 import argparse
@@ -16,12 +16,15 @@ import pardyn
 from pardyn.reference import DeltaReference
 
 
+CLOCK = time.process_time  # CPU time of this process: robust on a shared, loaded machine
+
+
 def best(fn, repeat):
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK() - t0)
     return min(times)
 
 
@@ -38,7 +41,11 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--reference-max", type=float, default=1e6, help="largest N for the (slow) reference")
     ap.add_argument("--markdown", action="store_true", help="print a Markdown table")
+    ap.add_argument("--clock", choices=["cpu", "wall"], default="cpu",
+                    help="cpu: process CPU time (default; the loops are single-threaded), wall: perf_counter")
     args = ap.parse_args()
+    global CLOCK
+    CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
     sizes = [int(float(s)) for s in args.sizes.split(",")]
 
     robot = pardyn.Delta.brinker2015()
@@ -72,7 +79,7 @@ def main():
             "reference / ID"]
     print("pardyn %s, Python %s, NumPy %s, %s; SymPy derivation %.1f s (once per process)" % (
         pardyn.__version__, platform.python_version(), np.__version__, platform.machine(), derive))
-    print("time per trajectory point [ns]; one call on an (N, 3) array, best of %d" % args.repeat)
+    print("%s time per trajectory point [ns]; one call on an (N, 3) array, best of %d" % (args.clock, args.repeat))
     fmt = lambda x: "%.0f" % (x * 1e9) if x is not None else "-"
     if args.markdown:
         print("| " + " | ".join(head) + " |")
