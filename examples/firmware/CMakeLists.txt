@@ -41,12 +41,37 @@ else()
 endif()
 set(PARDYN_FW_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/ld/${PARDYN_FW_BOARD}.ld)
 
+# The other families' kernels join when their headers are there (PARDYN_FW_RPS3 /
+# PARDYN_FW_CARPAL=OFF leave one out). The 3-RPS is off by default: its kernels link
+# malloc (docs/embedded.md, "Families"), which the no-heap guard rejects; measuring it
+# takes -DPARDYN_FW_RPS3=ON -DPARDYN_FW_ALLOW_HEAP=ON (the guard off: never for a product).
+set(_fw_default_rps3 OFF)
+set(_fw_default_carpal ON)
+option(PARDYN_FW_ALLOW_HEAP "Switch the no-heap link guard off (measurement only)" OFF)
+set(_fw_families "")
+foreach(family rps3 carpal)
+  string(TOUPPER ${family} FAMILY)
+  if(EXISTS ${PARDYN_ROOT}/include/pardyn/${family}/dynamics.hpp)
+    option(PARDYN_FW_${FAMILY} "Build the ${family} kernels into the firmware" ${_fw_default_${family}})
+  else()
+    set(PARDYN_FW_${FAMILY} OFF)
+  endif()
+  if(PARDYN_FW_${FAMILY})
+    set(PARDYN_FW_WITH_${FAMILY} 1)
+    list(APPEND _fw_families ${family})
+  else()
+    set(PARDYN_FW_WITH_${FAMILY} 0)
+  endif()
+endforeach()
+message(STATUS "pardyn firmware: ${PARDYN_ARM_TARGET} (${PARDYN_FW_SCALAR}), families: delta ${_fw_families}")
+
 # The firmware's compile and link settings, shared by every program below.
 add_library(pardyn_fw_settings INTERFACE)
 target_include_directories(pardyn_fw_settings INTERFACE ${PARDYN_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pardyn_fw_settings INTERFACE Eigen3::Eigen)
 target_compile_definitions(pardyn_fw_settings INTERFACE
-  PARDYN_FW_SCALAR=${PARDYN_FW_SCALAR} PARDYN_FW_TARGET="${PARDYN_ARM_TARGET}")
+  PARDYN_FW_SCALAR=${PARDYN_FW_SCALAR} PARDYN_FW_TARGET="${PARDYN_ARM_TARGET}"
+  PARDYN_FW_WITH_RPS3=${PARDYN_FW_WITH_RPS3} PARDYN_FW_WITH_CARPAL=${PARDYN_FW_WITH_CARPAL})
 target_compile_options(pardyn_fw_settings INTERFACE
   -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion
   $<$<STREQUAL:${PARDYN_FW_SCALAR},float>:-Wdouble-promotion>
@@ -54,11 +79,15 @@ target_compile_options(pardyn_fw_settings INTERFACE
   -fstack-usage -fcallgraph-info=su)  # .su / .ci files for tools: stack_report.py
 target_link_options(pardyn_fw_settings INTERFACE
   -nostartfiles -T${PARDYN_FW_LINKER_SCRIPT} -L${CMAKE_CURRENT_SOURCE_DIR}/ld -Wl,--no-warn-rwx-segments)
+if(PARDYN_FW_ALLOW_HEAP)
+  message(WARNING "PARDYN_FW_ALLOW_HEAP: the no-heap guard is off")
+  target_link_options(pardyn_fw_settings INTERFACE -Wl,--defsym=PARDYN_ALLOW_HEAP=1 -Wl,--defsym=end=_ebss)
+endif()
 
 # Compiled once, linked into every program: the startup code and markers, the kernels.
 add_library(pardyn_fw_runtime OBJECT startup.c markers.cpp)
 target_link_libraries(pardyn_fw_runtime PUBLIC pardyn_fw_settings)
-add_library(pardyn_fw_kernels OBJECT kernels.cpp)
+add_library(pardyn_fw_kernels OBJECT kernels.cpp kernels_rps3.cpp kernels_carpal.cpp)
 target_link_libraries(pardyn_fw_kernels PUBLIC pardyn_fw_settings)
 
 # The example firmware.
@@ -70,6 +99,12 @@ set_target_properties(pardyn_firmware PROPERTIES LINK_DEPENDS
 
 # Size probes: one tiny firmware per kernel (probe.cpp).
 set(PARDYN_FW_PROBES "none=0;model=8;delta_inverse_kinematics=1;delta_forward_kinematics=2;delta_inverse_dynamics=3;delta_inverse_dynamics_joint=4;delta_forward_dynamics=5;delta_all=9")
+if(PARDYN_FW_WITH_RPS3)
+  list(APPEND PARDYN_FW_PROBES "rps3_model=18;rps3_inverse_kinematics=11;rps3_inverse_dynamics=12;rps3_all=19")
+endif()
+if(PARDYN_FW_WITH_CARPAL)
+  list(APPEND PARDYN_FW_PROBES "carpal_model=28;carpal_inverse_kinematics=21;carpal_inverse_dynamics=22;carpal_all=29")
+endif()
 set(_probe_targets "")
 foreach(entry ${PARDYN_FW_PROBES})
   string(REPLACE "=" ";" kv ${entry})

@@ -31,7 +31,19 @@ TARGETS = {
     "cortex-m7": {"clock_hz": 480e6, "cpi": 1.0, "part": "480 MHz Cortex-M7"},
 }
 KERNELS = ["delta_inverse_kinematics", "delta_forward_kinematics", "delta_inverse_dynamics",
-           "delta_inverse_dynamics_joint", "delta_forward_dynamics"]
+           "delta_inverse_dynamics_joint", "delta_forward_dynamics",
+           "rps3_inverse_kinematics", "rps3_inverse_dynamics",
+           "carpal_inverse_kinematics", "carpal_inverse_dynamics"]
+FAMILY_NAMES = {"delta": "Delta", "rps3": "3-RPS", "carpal": "Carpal Wrist"}
+
+
+def family(kernel):
+    return kernel.split("_")[0]
+
+
+def model_probe(kernel_or_family):
+    f = family(kernel_or_family)
+    return "model" if f == "delta" else f + "_model"
 
 
 def run(cmd):
@@ -197,8 +209,12 @@ def main():
 
     # Flash.
     probe = {os.path.basename(p)[6:-4]: flash_bytes(a.size, p) for p in glob.glob(os.path.join(b, "probe_*.elf"))}
-    flash = {k: probe[k] - probe["model"] for k in KERNELS + ["delta_all"] if k in probe}
-    flash["model"] = probe["model"] - probe["none"]
+    kernels = [k for k in KERNELS if k in probe]  # the families this build has
+    families = sorted({family(k) for k in kernels}, key=list(FAMILY_NAMES).index)
+    flash = {k: probe[k] - probe[model_probe(k)] for k in kernels}
+    for f in families:
+        flash[f + "_all"] = probe[f + "_all"] - probe[model_probe(f)]
+        flash[f + "_model"] = probe[model_probe(f)] - probe["none"]
 
     # Static stack of each kernel entry (the non-inlined functions of kernels.cpp).
     nodes, edges = parse_callgraphs(glob.glob(os.path.join(b, "CMakeFiles", "pardyn_fw_kernels.dir", "*.ci")))
@@ -206,7 +222,7 @@ def main():
     static = {}
     for title, node in nodes.items():
         m = re.match(r"pardyn::Status pardyn_fw::(\w+)\(", node["name"])
-        if m and m.group(1) in KERNELS:
+        if m and m.group(1) in kernels:
             s, unbounded = worst_stack(nodes, edges, funcs, title)
             static[m.group(1)] = s
             if unbounded:
@@ -225,7 +241,7 @@ def main():
         if nop != 64:
             problems.append(f"plugin calibration: 64 nops counted as {nop}")
     insns = {}
-    for k in KERNELS:
+    for k in kernels:
         if k not in by_name or by_name[k] not in counts:
             problems.append(f"{k}: no instruction window")
             continue
@@ -234,7 +250,7 @@ def main():
             problems.append(f"{k}: not found in the call graph")
 
     rows = []
-    for k in KERNELS:
+    for k in kernels:
         n = insns.get(k)
         rate = 0.5 * tgt["clock_hz"] / (n * tgt["cpi"]) if n else None
         rows.append({"kernel": k, "flash": flash.get(k), "stack_static": static.get(k),
@@ -250,8 +266,11 @@ def main():
     for r in rows:
         out.append(f"| {r['kernel']} | {fmt(r['flash'])} | {fmt(r['stack_static'])} | {fmt(r['stack_measured'])} | "
                    f"{fmt(r['insns'])} | {fmt(r['rate_hz'], 'Hz')} |")
-    out.append(f"| all five Delta kernels | {fmt(flash.get('delta_all'))} | | | | |")
-    out.append(f"| (model creation, `DeltaModel::create`) | {fmt(flash.get('model'))} | | | | |")
+    for f in families:
+        n = sum(1 for k in kernels if family(k) == f)
+        out.append(f"| all {n} {FAMILY_NAMES[f]} kernels together | {fmt(flash.get(f + '_all'))} | | | | |")
+    for f in families:
+        out.append(f"| ({FAMILY_NAMES[f]} model creation) | {fmt(flash.get(f + '_model'))} | | | | |")
     top = attribute(a.nm, elf, profile) if profile else []
     if top:
         total = sum(n for _, n in top)

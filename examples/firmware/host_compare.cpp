@@ -19,6 +19,14 @@
 
 #include "pardyn/delta.hpp"
 #include "setpoint.hpp"
+#if __has_include("pardyn/rps3/dynamics.hpp")
+#include "pardyn/rps3/dynamics.hpp"
+#define PARDYN_HOST_HAS_RPS3 1
+#endif
+#if __has_include("pardyn/carpal/dynamics.hpp")
+#include "pardyn/carpal/dynamics.hpp"
+#define PARDYN_HOST_HAS_CARPAL 1
+#endif
 
 namespace {
 
@@ -27,6 +35,27 @@ bool host_torques(int k, pardyn::Vec3<S>& tau) {
   const pardyn_fw::Setpoint<S> sp = pardyn_fw::setpoint<S>(k);
   const pardyn::delta::DeltaModel<S> model;
   return pardyn::ok(pardyn::delta::inverse_dynamics(model, sp.p, sp.pd, sp.pdd, tau));
+}
+
+// Host torques of another family at its measured state (setpoint.hpp); false if the
+// family is unknown here or fails.
+bool family_torques(const std::string& name, pardyn::Vec3<double>& tau) {
+#ifdef PARDYN_HOST_HAS_RPS3
+  if (name == "rps3") {
+    const pardyn_fw::Setpoint<double> x = pardyn_fw::rps3_state<double>();
+    return pardyn::ok(pardyn::rps3::inverse_dynamics(pardyn::rps3::RPS3Model<double>(), pardyn::rps3::Actuation::Prismatic,
+                                                     x.p, x.pd, x.pdd, tau));
+  }
+#endif
+#ifdef PARDYN_HOST_HAS_CARPAL
+  if (name == "carpal") {
+    const pardyn_fw::Setpoint<double> x = pardyn_fw::carpal_state<double>();
+    return pardyn::ok(pardyn::carpal::inverse_dynamics(pardyn::carpal::CarpalModel<double>(), x.p, x.pd, x.pdd, tau));
+  }
+#endif
+  (void)name;
+  (void)tau;
+  return false;
 }
 
 double from_bits(const std::string& hex, bool is_float) {
@@ -114,6 +143,20 @@ int main(int argc, char** argv) {
       std::printf("round trips on target: |fk(ik(p)) - p| = %.3g m, |tau_joint - tau| = %.3g N m, |fd(tau) - qdd| = %.3g rad/s^2 (%s)\n",
                   e_fk, e_id, e_fd, pass ? "ok" : "FAILED");
       checks = true;
+      if (!pass) ++bad;
+    } else if (tag == "family") {
+      // family <name> <status> <tau bits x3>: one inverse dynamics call of another family.
+      std::string name, h[3];
+      int status = -99;
+      ls >> name >> status >> h[0] >> h[1] >> h[2];
+      pardyn::Vec3<double> ref, fw;
+      for (int i = 0; i < 3; ++i) fw(i) = from_bits(h[i], is_float);
+      const bool known = family_torques(name, ref);
+      const double err = known ? (fw - ref).cwiseAbs().maxCoeff() : 0.0;
+      const double ftol = rel_tol * (known ? ref.cwiseAbs().maxCoeff() : 0.0);
+      const bool pass = status == 0 && known && err <= ftol;
+      std::printf("%s inverse dynamics on target: |firmware - host double| = %.3g (tolerance %.3g) (%s)\n", name.c_str(), err,
+                  ftol, pass ? "ok" : "FAILED");
       if (!pass) ++bad;
     } else if (tag == "done") {
       std::string w1, w2, w3;

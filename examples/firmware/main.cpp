@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "kernels.hpp"
+#include "kernels_families.hpp"
 #include "measure.hpp"
 #include "semihosting.hpp"
 #include "setpoint.hpp"
@@ -63,7 +64,7 @@ bool measure_kernels(const pardyn_fw::DeltaModel& model) noexcept {
   struct Window {
     const char* name;
     std::uint32_t stack;
-  } w[7];
+  } w[11];
   int n = 0;
   w[n] = {"empty", pardyn_fw::measure_window(n, [] {})}; ++n;
   w[n] = {"nop64", pardyn_fw::measure_window(n, [] {
@@ -90,6 +91,44 @@ bool measure_kernels(const pardyn_fw::DeltaModel& model) noexcept {
             st = pardyn_fw::delta_forward_dynamics(model, theta, thetad, tau, qdd);
           })}; ++n;
   ok &= pardyn::ok(st);
+#if PARDYN_FW_WITH_RPS3
+  {
+    const pardyn_fw::RPS3Model rps3;
+    const pardyn_fw::Setpoint<Scalar> x = pardyn_fw::rps3_state<Scalar>();
+    Vec3 q, f;
+    pardyn::Status s_ik = pardyn::Status::Ok, s_id = pardyn::Status::Ok;
+    w[n] = {"rps3_inverse_kinematics", pardyn_fw::measure_window(n, [&] {
+              s_ik = pardyn_fw::rps3_inverse_kinematics(rps3, x.p, q);
+            })}; ++n;
+    w[n] = {"rps3_inverse_dynamics", pardyn_fw::measure_window(n, [&] {
+              s_id = pardyn_fw::rps3_inverse_dynamics(rps3, x.p, x.pd, x.pdd, f);
+            })}; ++n;
+    ok &= pardyn::ok(s_ik) && pardyn::ok(s_id);
+    Line line;
+    line.str("family rps3 ").i32(static_cast<std::int32_t>(s_id));
+    for (int i = 0; i < 3; ++i) line.sp().bits(f(i));
+    line.end();
+  }
+#endif
+#if PARDYN_FW_WITH_CARPAL
+  {
+    const pardyn_fw::CarpalModel carpal;
+    const pardyn_fw::Setpoint<Scalar> x = pardyn_fw::carpal_state<Scalar>();
+    Vec3 th, m;
+    pardyn::Status s_ik = pardyn::Status::Ok, s_id = pardyn::Status::Ok;
+    w[n] = {"carpal_inverse_kinematics", pardyn_fw::measure_window(n, [&] {
+              s_ik = pardyn_fw::carpal_inverse_kinematics(carpal, x.p, th);
+            })}; ++n;
+    w[n] = {"carpal_inverse_dynamics", pardyn_fw::measure_window(n, [&] {
+              s_id = pardyn_fw::carpal_inverse_dynamics(carpal, x.p, x.pd, x.pdd, m);
+            })}; ++n;
+    ok &= pardyn::ok(s_ik) && pardyn::ok(s_id);
+    Line line;
+    line.str("family carpal ").i32(static_cast<std::int32_t>(s_id));
+    for (int i = 0; i < 3; ++i) line.sp().bits(m(i));
+    line.end();
+  }
+#endif
   sink = p.sum() + tau.sum() + tau_joint.sum() + qdd.sum();
   (void)sink;
   for (int i = 0; i < n; ++i) Line().str("window ").i32(i).sp().str(w[i].name).str(" stack ").i32(static_cast<std::int32_t>(w[i].stack)).end();

@@ -2,8 +2,11 @@
 // size of the probe that calls none is the flash that kernel costs (docs/embedded.md).
 // PARDYN_FW_PROBE: 0 nothing at all, 8 the model only (DeltaModel::create), and the model
 // plus 1 inverse kinematics, 2 forward kinematics, 3 inverse dynamics, 4 joint-space
-// inverse dynamics, 5 forward dynamics, 9 all five Delta kernels.
+// inverse dynamics, 5 forward dynamics, 9 all five Delta kernels; 18 the 3-RPS model only,
+// plus 11 its inverse kinematics, 12 its inverse dynamics, 19 both; 28 the Carpal Wrist
+// model only, plus 21 its inverse kinematics, 22 its inverse dynamics, 29 both.
 #include "kernels.hpp"
+#include "kernels_families.hpp"
 
 #ifndef PARDYN_FW_PROBE
 #define PARDYN_FW_PROBE 0
@@ -27,7 +30,31 @@ int main() {
   const pardyn_fw::Vec3 a = input(0), b = input(1), c = input(2);
   pardyn_fw::Vec3 out = pardyn_fw::Vec3::Zero();
   int st = 0;
-#if PARDYN_FW_PROBE != 0
+#if PARDYN_FW_PROBE >= 11 && PARDYN_FW_PROBE <= 19 && PARDYN_FW_WITH_RPS3
+  pardyn_fw::RPS3Model rps3;
+  pardyn::rps3::RPS3Params<pardyn_fw::Scalar> rp = pardyn::rps3::staicu_example<pardyn_fw::Scalar>();
+  const pardyn_fw::Scalar rps3_mass = g_in[0];
+  rp.mp = rps3_mass;
+  st += static_cast<int>(pardyn_fw::RPS3Model::create(rp, rps3));
+#if PARDYN_FW_PROBE == 11 || PARDYN_FW_PROBE == 19
+  st += static_cast<int>(pardyn_fw::rps3_inverse_kinematics(rps3, a, out));
+#endif
+#if PARDYN_FW_PROBE == 12 || PARDYN_FW_PROBE == 19
+  st += static_cast<int>(pardyn_fw::rps3_inverse_dynamics(rps3, a, b, c, out));
+#endif
+#elif PARDYN_FW_PROBE >= 21 && PARDYN_FW_PROBE <= 29 && PARDYN_FW_WITH_CARPAL
+  pardyn_fw::CarpalModel carpal;
+  pardyn::carpal::CarpalParams<pardyn_fw::Scalar> cp = pardyn::carpal::canfield1997_prototype<pardyn_fw::Scalar>();
+  const pardyn_fw::Scalar carpal_mass = g_in[0];
+  cp.tool_mass = carpal_mass;
+  st += static_cast<int>(pardyn_fw::CarpalModel::create(cp, carpal));
+#if PARDYN_FW_PROBE == 21 || PARDYN_FW_PROBE == 29
+  st += static_cast<int>(pardyn_fw::carpal_inverse_kinematics(carpal, a, out));
+#endif
+#if PARDYN_FW_PROBE == 22 || PARDYN_FW_PROBE == 29
+  st += static_cast<int>(pardyn_fw::carpal_inverse_dynamics(carpal, a, b, c, out));
+#endif
+#elif PARDYN_FW_PROBE != 0
   pardyn_fw::DeltaModel model;
   pardyn::delta::DeltaParams<pardyn_fw::Scalar> params;
   const pardyn_fw::Scalar payload = g_in[0];

@@ -35,3 +35,21 @@ Setpoint<S> setpoint(int k) noexcept {
 }
 
 }  // namespace pardyn_fw
+
+namespace pardyn_fw {
+
+// One task state of each other family, measured once (main.cpp) and compared with the
+// host (host_compare.cpp): 3-RPS x = (z, alpha1, alpha2), Carpal Wrist x = (alpha, beta,
+// plunge); both near the middle of the workspace, moving.
+template <class S>
+Setpoint<S> rps3_state() noexcept {
+  return {pardyn::Vec3<S>(S(1.15), S(0.08), S(-0.05)), pardyn::Vec3<S>(S(0.1), S(0.3), S(-0.2)),
+          pardyn::Vec3<S>(S(0.8), S(-1.5), S(2.0))};
+}
+template <class S>
+Setpoint<S> carpal_state() noexcept {
+  return {pardyn::Vec3<S>(S(0.3), S(0.5), S(0.05)), pardyn::Vec3<S>(S(0.5), S(-0.4), S(0.02)),
+          pardyn::Vec3<S>(S(2.0), S(1.0), S(0.1))};
+}
+
+}  // namespace pardyn_fw
