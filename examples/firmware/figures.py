@@ -130,23 +130,27 @@ def library_stack(funcs, name, seen=()):
     return frame + worst
 
 
-def worst_stack(nodes, edges, funcs, title, path=()):
-    """(bytes, unbounded) of the deepest call chain from `title`."""
+def worst_stack(nodes, edges, funcs, title, path=(), skip=None):
+    """(bytes, unbounded, chain) of the deepest call chain from `title`; callees whose
+    name matches the regex `skip` are left out."""
     if title in path:
-        return 0, True  # recursion
+        return 0, True, ["(recursion)"]
     node = nodes.get(title)
     if node is None or node["frame"] is None:
         lib = re.sub(r"^.*:", "", title)
         s = library_stack(funcs, lib)
-        return (0, True) if s is None else (s, False)
+        return (0, True, [lib + " (unknown)"]) if s is None else (s, False, [f"{lib} ({s})"])
     unbounded = node["kind"] != "static"
-    deepest = 0
-    for callee in edges.get(title, ()):
+    deepest, chain = 0, []
+    for callee in sorted(edges.get(title, ())):
         target = callee if callee in nodes else next((t for t in nodes if t.endswith(":" + callee)), callee)
-        s, u = worst_stack(nodes, edges, funcs, target, path + (title,))
-        deepest = max(deepest, s)
+        if skip and target in nodes and re.search(skip, nodes[target]["name"]):
+            continue
+        s, u, c = worst_stack(nodes, edges, funcs, target, path + (title,), skip)
+        if s > deepest or not chain:
+            deepest, chain = s, c
         unbounded = unbounded or u
-    return node["frame"] + deepest, unbounded
+    return node["frame"] + deepest, unbounded, [f"{short_name(node['name'])} ({node['frame']})"] + chain
 
 
 # ---------------------------------------------------------------- logs
@@ -172,6 +176,7 @@ def parse_plugin_log(path):
 
 
 def short_name(name):
+    name = name.replace("(anonymous namespace)::", "")
     name = re.sub(r"\(.*$", "", name)
     while re.search(r"<[^<>]*>", name):
         name = re.sub(r"<[^<>]*>", "", name)
@@ -219,12 +224,17 @@ def main():
     # Static stack of each kernel entry (the non-inlined functions of kernels.cpp).
     nodes, edges = parse_callgraphs(glob.glob(os.path.join(b, "CMakeFiles", "pardyn_fw_kernels.dir", "*.ci")))
     funcs = parse_disassembly(a.objdump, elf)
-    static = {}
+    static, chains, lagrange_only = {}, {}, None
     for title, node in nodes.items():
         m = re.match(r"pardyn::Status pardyn_fw::(\w+)\(", node["name"])
         if m and m.group(1) in kernels:
-            s, unbounded = worst_stack(nodes, edges, funcs, title)
+            s, unbounded, chain = worst_stack(nodes, edges, funcs, title)
             static[m.group(1)] = s
+            chains[m.group(1)] = chain
+            if m.group(1) == "delta_inverse_dynamics":
+                # The run-time method switch links all three formulations; the firmware
+                # runs Lagrange's: the bound of that path alone.
+                lagrange_only = worst_stack(nodes, edges, funcs, title, skip=r"virtual_work|newton_euler")
             if unbounded:
                 problems.append(f"{m.group(1)}: stack unbounded (recursion, dynamic allocation or unknown callee)")
 
@@ -278,12 +288,18 @@ def main():
         out += ["", f"Where the {total:,} instructions of one `{name}` call go (window {a.profile_window}, "
                     "marker overhead included):", "", "| function | instructions |", "|---|---:|"]
         out += [f"| `{f}` | {n:,} |" for f, n in top[:12]]
+    out += ["", "Deepest call chains (static analysis; frame bytes in parentheses):", ""]
+    out += [f"- `{k}`: " + " > ".join(f"`{c}`" for c in chains[k]) for k in kernels if k in chains]
+    if lagrange_only:
+        out += [f"- `delta_inverse_dynamics`, the Lagrange path only (the method the firmware runs): "
+                f"{lagrange_only[0]:,} bytes: " + " > ".join(f"`{c}`" for c in lagrange_only[2])]
     text = "\n".join(out) + "\n"
     print(text)
     with open(os.path.join(b, "figures.md"), "w") as f:
         f.write(text)
     with open(os.path.join(b, "figures.json"), "w") as f:
         json.dump({"target": target, "scalar": scalar, "rows": rows, "flash": flash, "assumed": tgt,
+                   "delta_id_lagrange_only_stack": lagrange_only[0] if lagrange_only else None,
                    "profile": top[:20]}, f, indent=1)
     for p in problems:
         print("PROBLEM:", p, file=sys.stderr)
