@@ -5,6 +5,7 @@ Every robot family is a class (``pardyn.Delta``, ...) whose methods take one sta
 """
 from ._core import __version__  # the C++ version (include/pardyn/version.hpp)
 from ._core import Delta
+from ._core import CarpalWrist  # Carpal Wrist (docs/carpal.md)
 
 from . import trajectories
 
@@ -18,4 +19,4 @@ def _delta_to_mjcf(self, **options):
 
 Delta.to_mjcf = _delta_to_mjcf  # docs/engines.md
 
-__all__ = ["__version__", "Delta", "trajectories"]
+__all__ = ["__version__", "Delta", "CarpalWrist", "trajectories"]

@@ -6,9 +6,11 @@
 namespace py = pybind11;
 
 void bind_delta(py::module_& m);
+void bind_carpal(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "pardyn C++ kernels (use the pardyn package, not this module)";
   m.attr("__version__") = PARDYN_VERSION_STRING;
   bind_delta(m);
+  bind_carpal(m);
 }
