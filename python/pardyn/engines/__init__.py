@@ -4,6 +4,8 @@
   its three loop closures; closed-loop inverse dynamics by RNEA and the closure solve.
 - ``to_mjcf``: the Delta as a MuJoCo model, loops closed by equality constraints.
 - ``tree_configuration``: the tree's coordinates (shared by both) for a platform position.
+- ``PinocchioRPS3``: the 3-RPS as a Pinocchio spanning tree (platform with 3 prismatic + 3
+  Euler revolutes, legs revolute + prismatic) with its three spherical-joint closures.
 
 Pinocchio is imported only when its model is asked for, so the MJCF export works without it.
 """
@@ -12,10 +14,13 @@ from .mjcf import to_mjcf
 from .tree import ACTUATED, NQ, leg_index, tree_configuration
 
 __all__ = ["DeltaSpec", "delta_spec", "to_mjcf", "tree_configuration", "ACTUATED", "NQ", "leg_index",
-           "PinocchioDelta", "build_pinocchio_model"]
+           "PinocchioDelta", "build_pinocchio_model", "PinocchioRPS3"]
 
 
 def __getattr__(name):
+    if name == "PinocchioRPS3":
+        from .pinocchio_rps3 import PinocchioRPS3
+        return PinocchioRPS3
     if name in ("PinocchioDelta", "build_pinocchio_model"):
         from . import pinocchio_delta
         return {"PinocchioDelta": pinocchio_delta.PinocchioDelta,
