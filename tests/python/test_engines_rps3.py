@@ -13,6 +13,11 @@ if not hasattr(pardyn, "RPS3"):
 from pardyn.engines.pinocchio_rps3 import NQ, PinocchioRPS3, leg_index  # noqa: E402
 
 
+def efforts(result):
+    """The binding returns (tau, power); the efforts alone."""
+    return np.asarray(result[0] if isinstance(result, tuple) else result)
+
+
 def random_task_states(robot, n, seed):
     """n task states (x, xd, xdd), x = (z, alpha1, alpha2), on which pardyn's both schemes are regular."""
     rng = np.random.default_rng(seed)
@@ -54,7 +59,7 @@ def test_tree_is_assembled_at_pardyn_joint_values(robot):
 def test_pinocchio_matches_pardyn(robot, actuation, method):
     x, xd, xdd = random_task_states(robot, 1000, seed=7)
     tau_pin = PinocchioRPS3(robot).inverse_dynamics(x, xd, xdd, actuation=actuation)
-    tau = np.asarray(robot.inverse_dynamics(x, xd, xdd, actuation=actuation, method=method))
+    tau = efforts(robot.inverse_dynamics(x, xd, xdd, actuation=actuation, method=method))
     err = float(np.max(np.abs(tau - tau_pin)) / np.max(np.abs(tau_pin)))
     print(f"\n[engines] 3-RPS pinocchio vs pardyn ({actuation}, {method}), 1000 states: rel {err:.3g}")
     assert err < 1e-9
