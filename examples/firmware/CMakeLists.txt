@@ -116,18 +116,21 @@ foreach(entry ${PARDYN_FW_PROBES})
   list(APPEND _probe_targets probe_${name})
 endforeach()
 
-# No soft-double helper may reach the single-precision build (an FPU-less double
-# operation would cost ~100x): the check runs after every link of a float program.
+# No soft-double helper may reach either build: the M4F has no double FPU (an FPU-less
+# double operation costs ~50-100 cycles), and on the M7 one would mean a wrong flag. The
+# check runs after every link; bad_soft_double (M4F only) shows it rejecting a double.
+set(_fw_checked pardyn_firmware ${_probe_targets})
 if(PARDYN_FW_SCALAR STREQUAL "float")
   add_executable(bad_soft_double EXCLUDE_FROM_ALL bad_soft_double.cpp)
   target_link_libraries(bad_soft_double PRIVATE pardyn_fw_runtime)
-  foreach(t pardyn_firmware ${_probe_targets} bad_soft_double)
-    add_custom_command(TARGET ${t} POST_BUILD
-      COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${t}>
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_soft_double.cmake
-      VERBATIM)
-  endforeach()
+  list(APPEND _fw_checked bad_soft_double)
 endif()
+foreach(t ${_fw_checked})
+  add_custom_command(TARGET ${t} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${t}>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_soft_double.cmake
+    VERBATIM)
+endforeach()
 
 # Purpose-built bad code for the no-heap guard test; never part of `all`. Each variant is
 # built twice: guarded (the link must fail on the guard's message) and with the guard
