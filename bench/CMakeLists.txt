@@ -1,4 +1,6 @@
 find_package(benchmark REQUIRED)
+# Benchmarks always measure an optimised build (-O3 -DNDEBUG), whatever the build type.
+set(PARDYN_BENCH_FLAGS -O3 -DNDEBUG)
 include(${PROJECT_SOURCE_DIR}/cmake/PardynWarnings.cmake)
 
 # Every bench/*_bench.cpp is a Google Benchmark program; every bench/*_instructions.cpp a
@@ -8,14 +10,14 @@ foreach(src ${_bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pardyn::pardyn benchmark::benchmark)
-  target_compile_options(${name} PRIVATE -O2)
+  target_compile_options(${name} PRIVATE ${PARDYN_BENCH_FLAGS})
 endforeach()
 file(GLOB _instr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_instructions.cpp)
 foreach(src ${_instr_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pardyn::pardyn)
-  target_compile_options(${name} PRIVATE -O2)
+  target_compile_options(${name} PRIVATE ${PARDYN_BENCH_FLAGS})
   pardyn_strict_flags(${name})
 endforeach()
 # Benchmarks with dependencies of their own (e.g. bench/engines/) live in subfolders.

@@ -13,20 +13,26 @@ namespace detail {
 // Inverse of a 3x3 matrix by cofactors. `scaled_det` is det(A) divided by the product of
 // the column norms (|.| <= 1, Hadamard), the scale-free volume used as a singularity
 // measure; the solve is refused below `min_scaled_det`.
+// `norms` is the product of the column norms when the caller knows it (a closed chain's
+// links have fixed lengths); otherwise they are computed.
 template <class S>
-Status inverse3(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det) noexcept {
+PARDYN_INLINE Status inverse3(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det,
+                              S norms = S(-1)) noexcept {
+  // Rows of the inverse are the cross products of column pairs, divided by det(A).
+  const S a0 = A(0, 0), a1 = A(1, 0), a2 = A(2, 0), b0 = A(0, 1), b1 = A(1, 1), b2 = A(2, 1), c0 = A(0, 2),
+          c1 = A(1, 2), c2 = A(2, 2);
   Mat3<S> cof;
-  cof.col(0) = A.col(1).cross(A.col(2));
-  cof.col(1) = A.col(2).cross(A.col(0));
-  cof.col(2) = A.col(0).cross(A.col(1));
-  const S det = A.col(0).dot(cof.col(0));
-  const S norms = A.col(0).norm() * A.col(1).norm() * A.col(2).norm();
+  cof << b1 * c2 - b2 * c1, c1 * a2 - c2 * a1, a1 * b2 - a2 * b1,  //
+      b2 * c0 - b0 * c2, c2 * a0 - c0 * a2, a2 * b0 - a0 * b2,     //
+      b0 * c1 - b1 * c0, c0 * a1 - c1 * a0, a0 * b1 - a1 * b0;
+  const S det = a0 * cof(0, 0) + a1 * cof(1, 0) + a2 * cof(2, 0);
+  if (!(norms >= S(0))) norms = A.col(0).norm() * A.col(1).norm() * A.col(2).norm();
   scaled_det = norms > S(0) ? det / norms : S(0);
   if (!(abs_value(scaled_det) >= min_scaled_det) || !(abs_value(det) > S(0))) {
     inv.setZero();
     return Status::Singular;
   }
-  inv = cof.transpose() / det;  // rows of the inverse are the cofactor columns / det
+  inv = cof.transpose() * (S(1) / det);  // rows of the inverse are the cofactor columns / det
   return Status::Ok;
 }
 

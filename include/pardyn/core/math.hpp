@@ -6,6 +6,13 @@
 #include <Eigen/Geometry>  // cross products
 #include <cmath>
 
+// Small helpers on the hot path are forced inline: at -O2 GCC otherwise keeps some as calls.
+#if defined(__GNUC__) || defined(__clang__)
+#define PARDYN_INLINE inline __attribute__((always_inline))
+#else
+#define PARDYN_INLINE inline
+#endif
+
 namespace pardyn {
 
 template <class S> using Vec3 = Eigen::Matrix<S, 3, 1>;
@@ -20,12 +27,19 @@ namespace detail {
 
 // True when every coefficient is finite. Works for any Eigen scalar (NaN != NaN, and
 // inf - inf is NaN). Meaningless under -ffast-math, which pardyn does not support.
+// x - x is 0 for every finite x and NaN for NaN and +-inf. Meaningless under
+// -ffast-math, which pardyn does not support.
+template <class S> bool is_finite(const S& x) noexcept { return (x - x) == S(0); }
+
+// True when every coefficient is finite; works for any Eigen scalar.
 template <class Derived>
 bool all_finite(const Eigen::MatrixBase<Derived>& v) noexcept {
-  return ((v.derived() - v.derived()).array() == (v.derived() - v.derived()).array()).all();
+  using S = typename Derived::Scalar;
+  bool finite = true;
+  for (Eigen::Index i = 0; i < v.size(); ++i) finite = finite & is_finite<S>(v.derived().coeff(i));
+  return finite;
 }
 
-template <class S> bool is_finite(const S& x) noexcept { return (x - x) == (x - x); }
 
 template <class S> S abs_value(const S& x) noexcept { using std::abs; return abs(x); }
 

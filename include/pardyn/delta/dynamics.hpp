@@ -33,7 +33,8 @@ Status inverse_dynamics(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& p
                         Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
   if (!opt.forearm.valid()) { tau.setZero(); return Status::InvalidParameters; }
   DeltaMotion<S> mo;
-  const Status st = motion_from_platform(m, p, pd, pdd, mo, opt.tol);
+  // The torques need the legs' sines and cosines, not the angles; Lagrange needs no forearm rates.
+  const Status st = detail::platform_motion(m, p, pd, pdd, mo, opt.tol, false, opt.method != Method::Lagrange);
   if (!ok(st)) { tau.setZero(); return st; }
   efforts(m, mo, opt, tau);
   return pardyn::detail::finite_or_zero(tau);
@@ -64,7 +65,7 @@ struct DeltaTraits {
     mo.thetadd = thetadd;
     platform_velocity(pose, thetad, mo.pd);
     platform_acceleration(pose, mo.pd, thetad, thetadd, mo.pdd);
-    body_motion(m, mo);
+    body_motion(m, mo, opt.method != Method::Lagrange);
     delta::efforts(m, mo, opt, tau);
   }
 

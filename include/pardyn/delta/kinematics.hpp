@@ -17,41 +17,68 @@ struct Tolerances {
   S min_parallel = S(1e-4);  // |det| of the three unit forearm directions (0: parallel singularity)
 };
 
+// The result structs below start uninitialised: a kernel fills every field it reports and
+// on failure calls set_zero(), so that the hot path pays for no initialisation it does not
+// need.
+
 // Position-level quantities of one leg.
 template <class S>
 struct LegPose {
-  S cos_theta = S(1), sin_theta = S(0);
-  Vec3<S> arm = Vec3<S>::Zero();      // E_i - A_i
-  Vec3<S> tangent = Vec3<S>::Zero();  // dE_i/dtheta_i = u_i x (E_i - A_i)
-  Vec3<S> rod = Vec3<S>::Zero();      // n_i = P_i - E_i, |n_i| = l
-  S lever = S(0);                     // d_i = n_i . tangent_i, > 0 on the elbow-out branch
+  S cos_theta, sin_theta;
+  Vec3<S> arm;      // E_i - A_i
+  Vec3<S> tangent;  // dE_i/dtheta_i = u_i x (E_i - A_i)
+  Vec3<S> rod;      // n_i = P_i - E_i, |n_i| = l
+  S lever;          // d_i = n_i . tangent_i, > 0 on the elbow-out branch
+
+  void set_zero() noexcept {
+    cos_theta = sin_theta = lever = S(0);
+    arm.setZero();
+    tangent.setZero();
+    rod.setZero();
+  }
 };
 
 // A configuration: platform position, joint angles and the per-leg vectors.
 template <class S>
 struct DeltaPose {
-  Vec3<S> p = Vec3<S>::Zero();
-  Vec3<S> theta = Vec3<S>::Zero();
+  Vec3<S> p;
+  Vec3<S> theta;
   LegPose<S> legs[3];
-  Mat3<S> rods_inv = Mat3<S>::Zero();  // inverse of N = [n_0 n_1 n_2] (filled by factorize)
-  S serial_measure = S(0);             // min_i |n_i . t_i| / (|n_i| |t_i|), in [0, 1]
-  S parallel_measure = S(0);           // |det N| / prod |n_i|, in [0, 1]
+  Mat3<S> rods_inv;    // inverse of N = [n_0 n_1 n_2] (filled by factorize)
+  S serial_measure;    // min_i |n_i . t_i| / (|n_i| |t_i|), in [0, 1]
+  S parallel_measure;  // |det N| / prod |n_i|, in [0, 1]
+
+  void set_zero() noexcept {
+    p.setZero();
+    theta.setZero();
+    for (auto& leg : legs) leg.set_zero();
+    rods_inv.setZero();
+    serial_measure = parallel_measure = S(0);
+  }
 };
 
 // Velocities and accelerations of every body (Brinker Sec. III.B-C).
 template <class S>
 struct DeltaMotion {
   DeltaPose<S> pose;
-  Vec3<S> pd = Vec3<S>::Zero(), pdd = Vec3<S>::Zero();
-  Vec3<S> thetad = Vec3<S>::Zero(), thetadd = Vec3<S>::Zero();
+  Vec3<S> pd, pdd;
+  Vec3<S> thetad, thetadd;
   Vec3<S> elbow_vel[3], elbow_acc[3];      // v_E, a_E
   Vec3<S> forearm_omega[3], forearm_alpha[3];  // forearm angular velocity / acceleration (normal to the rod)
+
+  void set_zero() noexcept {
+    pose.set_zero();
+    pd.setZero(); pdd.setZero(); thetad.setZero(); thetadd.setZero();
+    for (int i = 0; i < 3; ++i) {
+      elbow_vel[i].setZero(); elbow_acc[i].setZero(); forearm_omega[i].setZero(); forearm_alpha[i].setZero();
+    }
+  }
 };
 
 namespace detail {
 
 template <class S>
-void zero_pose(DeltaPose<S>& pose) noexcept { pose = DeltaPose<S>(); }
+void zero_pose(DeltaPose<S>& pose) noexcept { pose.set_zero(); }
 
 // Fills the leg vectors for a known angle (cos, sin) and platform position.
 template <class S>
@@ -68,45 +95,64 @@ void fill_leg(const DeltaModel<S>& m, int i, const In3<S>& p, const S& c, const 
 
 // Serial measure of the whole pose; sets the field and returns it.
 template <class S>
-S serial_measure(const DeltaModel<S>& m, DeltaPose<S>& pose) noexcept {
+PARDYN_INLINE S serial_measure(const DeltaModel<S>& m, DeltaPose<S>& pose) noexcept {
   const auto& q = m.params();
-  S lo = S(1);
-  for (int i = 0; i < 3; ++i) {
-    const S v = pardyn::detail::abs_value(pose.legs[i].lever) / (q.l * q.L);
+  S lo = pardyn::detail::abs_value(pose.legs[0].lever);
+  for (int i = 1; i < 3; ++i) {
+    const S v = pardyn::detail::abs_value(pose.legs[i].lever);
     if (v < lo) lo = v;
   }
+  lo = lo / (q.l * q.L);
+  if (lo > S(1)) lo = S(1);
   pose.serial_measure = lo;
   return lo;
 }
 
 }  // namespace detail
 
+namespace detail {
+
 // Inverse kinematics on the elbow-out branch (CONVENTIONS: theta = -atan2(c, a) -
 // acos(K / sqrt(a^2 + c^2)) in leg coordinates), computed without acos: with
 // D = sqrt(a^2 + c^2 - K^2), cos th = (a K - c D) / rho^2, sin th = -(c K + a D) / rho^2.
+// The torque kernels need only the sine and cosine; `with_angles` adds the atan2.
 template <class S>
-Status inverse_kinematics(const DeltaModel<S>& m, const In3<S>& p, DeltaPose<S>& pose) noexcept {
+PARDYN_INLINE Status solve_legs(const DeltaModel<S>& m, const In3<S>& p, DeltaPose<S>& pose, bool with_angles) noexcept {
   using std::atan2;
   using std::sqrt;
   if (!pardyn::detail::all_finite(p)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
   const auto& q = m.params();
-  const S k0 = (q.L * q.L - q.l * q.l) / (S(2) * q.L);
   for (int i = 0; i < 3; ++i) {
-    const Vec3<S> v = p + (q.r - q.R) * m.e(i);
-    const S a = v.x() * m.e(i).x() + v.y() * m.e(i).y();
-    const S b = v.x() * m.u(i).x() + v.y() * m.u(i).y();
-    const S c = v.z();
+    // Leg coordinates (a, b, c) of p - (R - r) e_i along (e_i, u_i, z).
+    const S ex = m.e(i).x(), ey = m.e(i).y();
+    const S a = p.x() * ex + p.y() * ey + (q.r - q.R);
+    const S b = p.y() * ex - p.x() * ey;
+    const S c = p.z();
     const S rho2 = a * a + c * c;
-    const S K = (rho2 + b * b) / (S(2) * q.L) + k0;
+    const S K = (rho2 + b * b) * m.inv_two_L() + m.closure_offset();
     const S disc = rho2 - K * K;
     if (!(disc >= S(0)) || !(rho2 > S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
-    const S D = sqrt(disc);
-    const S ct = (a * K - c * D) / rho2, st = -(c * K + a * D) / rho2;
-    pose.theta(i) = atan2(st, ct);
-    detail::fill_leg(m, i, p, ct, st, pose.legs[i]);
+    const S D = sqrt(disc), inv_rho2 = S(1) / rho2;
+    const S ct = (a * K - c * D) * inv_rho2, st = -(c * K + a * D) * inv_rho2;
+    if (with_angles) pose.theta(i) = atan2(st, ct);
+    LegPose<S>& leg = pose.legs[i];
+    leg.cos_theta = ct;
+    leg.sin_theta = st;
+    leg.arm = q.L * Vec3<S>(ct * ex, ct * ey, -st);
+    leg.tangent = q.L * Vec3<S>(-st * ex, -st * ey, -ct);
+    const S ra = a - q.L * ct;  // rod n_i = (a - L cos) e_i + b u_i + (c + L sin) z
+    leg.rod = Vec3<S>(ra * ex - b * ey, ra * ey + b * ex, c + q.L * st);
+    leg.lever = -q.L * (a * st + c * ct);
   }
   pose.p = p;
   return Status::Ok;
+}
+
+}  // namespace detail
+
+template <class S>
+Status inverse_kinematics(const DeltaModel<S>& m, const In3<S>& p, DeltaPose<S>& pose) noexcept {
+  return detail::solve_legs(m, p, pose, true);
 }
 
 // Joint angles only.
@@ -161,10 +207,11 @@ Status forward_kinematics(const DeltaModel<S>& m, const In3<S>& theta, Vec3<S>& 
 
 // Singularity measures of a pose and the inverse of N; Singular below the tolerances.
 template <class S>
-Status factorize(const DeltaModel<S>& m, DeltaPose<S>& pose, const Tolerances<S>& tol = {}) noexcept {
+PARDYN_INLINE Status factorize(const DeltaModel<S>& m, DeltaPose<S>& pose, const Tolerances<S>& tol = {}) noexcept {
   Mat3<S> N;
   for (int i = 0; i < 3; ++i) N.col(i) = pose.legs[i].rod;
-  const Status par = pardyn::detail::inverse3(N, tol.min_parallel, pose.rods_inv, pose.parallel_measure);
+  const S l = m.params().l;  // every column has the forearm's length
+  const Status par = pardyn::detail::inverse3(N, tol.min_parallel, pose.rods_inv, pose.parallel_measure, l * l * l);
   pose.parallel_measure = pardyn::detail::abs_value(pose.parallel_measure);
   // !(x >= tol) also refuses a NaN measure or tolerance; an exact zero is always singular.
   const S serial = detail::serial_measure(m, pose);
@@ -181,7 +228,7 @@ void jacobian(const DeltaPose<S>& pose, Mat3<S>& J) noexcept {
 template <class S>
 Status jacobian(const DeltaModel<S>& m, const In3<S>& p, Mat3<S>& J, const Tolerances<S>& tol = {}) noexcept {
   DeltaPose<S> pose;
-  Status st = inverse_kinematics(m, p, pose);
+  Status st = detail::solve_legs(m, p, pose, false);
   if (ok(st)) st = factorize(m, pose, tol);
   if (!ok(st)) { J.setZero(); return st; }
   jacobian(pose, J);
@@ -190,13 +237,13 @@ Status jacobian(const DeltaModel<S>& m, const In3<S>& p, Mat3<S>& J, const Toler
 
 // Joint rates from a platform velocity: thetad_i = n_i . pd / d_i.
 template <class S>
-void joint_velocity(const DeltaPose<S>& pose, const In3<S>& pd, Vec3<S>& thetad) noexcept {
-  for (int i = 0; i < 3; ++i) thetad(i) = pose.legs[i].rod.dot(pd) / pose.legs[i].lever;
+PARDYN_INLINE void joint_velocity(const DeltaPose<S>& pose, const In3<S>& pd, Vec3<S>& thetad) noexcept {
+  for (int i = 0; i < 3; ++i) thetad(i) = pose.legs[i].rod.dot(pd) / pose.legs[i].lever;  // lever != 0 after factorize
 }
 
 // Platform velocity from joint rates: N^T pd = d o thetad.
 template <class S>
-void platform_velocity(const DeltaPose<S>& pose, const In3<S>& thetad, Vec3<S>& pd) noexcept {
+PARDYN_INLINE void platform_velocity(const DeltaPose<S>& pose, const In3<S>& thetad, Vec3<S>& pd) noexcept {
   Vec3<S> rhs;
   for (int i = 0; i < 3; ++i) rhs(i) = pose.legs[i].lever * thetad(i);
   pd = pose.rods_inv.transpose() * rhs;
@@ -205,13 +252,13 @@ void platform_velocity(const DeltaPose<S>& pose, const In3<S>& thetad, Vec3<S>& 
 // The velocity-product term of leg i's second-order closure: with w = pd - t thetad,
 // n . pdd - d thetadd = -(|w|^2 + thetad^2 n . (E - A)).
 template <class S>
-S closure_bias(const LegPose<S>& leg, const In3<S>& pd, const S& thetad) noexcept {
+PARDYN_INLINE S closure_bias(const LegPose<S>& leg, const In3<S>& pd, const S& thetad) noexcept {
   const Vec3<S> w = pd - leg.tangent * thetad;
   return -(w.squaredNorm() + thetad * thetad * leg.rod.dot(leg.arm));
 }
 
 template <class S>
-void joint_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>& pdd, const In3<S>& thetad,
+PARDYN_INLINE void joint_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>& pdd, const In3<S>& thetad,
                         Vec3<S>& thetadd) noexcept {
   for (int i = 0; i < 3; ++i) {
     const LegPose<S>& leg = pose.legs[i];
@@ -220,38 +267,41 @@ void joint_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>
 }
 
 template <class S>
-void platform_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>& thetad,
+PARDYN_INLINE void platform_acceleration(const DeltaPose<S>& pose, const In3<S>& pd, const In3<S>& thetad,
                            const In3<S>& thetadd, Vec3<S>& pdd) noexcept {
   Vec3<S> rhs;
   for (int i = 0; i < 3; ++i) rhs(i) = pose.legs[i].lever * thetadd(i) + closure_bias(pose.legs[i], pd, thetad(i));
   pdd = pose.rods_inv.transpose() * rhs;
 }
 
-// Elbow and forearm motion once pose, rates and accelerations are known.
+// Elbow and forearm motion once pose, rates and accelerations are known. The forearm's
+// angular rates are needed by virtual work and Newton-Euler, not by Lagrange.
 template <class S>
-void body_motion(const DeltaModel<S>& m, DeltaMotion<S>& mo) noexcept {
+PARDYN_INLINE void body_motion(const DeltaModel<S>& m, DeltaMotion<S>& mo, bool with_forearm_rates = true) noexcept {
   const S inv_l2 = S(1) / (m.params().l * m.params().l);
   for (int i = 0; i < 3; ++i) {
     const LegPose<S>& leg = mo.pose.legs[i];
     const S td = mo.thetad(i);
     mo.elbow_vel[i] = leg.tangent * td;
     mo.elbow_acc[i] = leg.tangent * mo.thetadd(i) - leg.arm * (td * td);
+    if (!with_forearm_rates) continue;
     mo.forearm_omega[i] = leg.rod.cross(mo.pd - mo.elbow_vel[i]) * inv_l2;
     mo.forearm_alpha[i] = leg.rod.cross(mo.pdd - mo.elbow_acc[i]) * inv_l2;
   }
 }
 
 // Finite inputs can still overflow (huge rates): a non-finite motion is reset to zero and
-// reported as NonFiniteInput, never returned as Ok (docs/robustness.md).
+// reported as NonFiniteInput, never returned as Ok (docs/robustness.md). The sum of all
+// outputs is non-finite iff one of them is (or their sum overflows, which is as bad).
 template <class S>
-Status finite_or_reset(DeltaMotion<S>& mo) noexcept {
-  using pardyn::detail::all_finite;
-  bool f = all_finite(mo.pd) && all_finite(mo.pdd) && all_finite(mo.thetad) && all_finite(mo.thetadd);
-  for (int i = 0; i < 3; ++i)
-    f = f && all_finite(mo.elbow_vel[i]) && all_finite(mo.elbow_acc[i]) && all_finite(mo.forearm_omega[i]) &&
-        all_finite(mo.forearm_alpha[i]);
-  if (f) return Status::Ok;
-  mo = DeltaMotion<S>();
+PARDYN_INLINE Status finite_or_reset(DeltaMotion<S>& mo, bool with_forearm_rates = true) noexcept {
+  S sum = mo.pd.sum() + mo.pdd.sum() + mo.thetad.sum() + mo.thetadd.sum();
+  for (int i = 0; i < 3; ++i) {
+    sum += mo.elbow_vel[i].sum() + mo.elbow_acc[i].sum();
+    if (with_forearm_rates) sum += mo.forearm_omega[i].sum() + mo.forearm_alpha[i].sum();
+  }
+  if (pardyn::detail::is_finite(sum)) return Status::Ok;
+  mo.set_zero();
   return Status::NonFiniteInput;
 }
 
@@ -260,32 +310,40 @@ bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept
   return pardyn::detail::all_finite(a) && pardyn::detail::all_finite(b) && pardyn::detail::all_finite(c);
 }
 
-// Full motion from a platform state (p, pd, pdd).
+namespace detail {
+
+// Motion from a platform state; the angles and the forearm rates only when asked for.
 template <class S>
-Status motion_from_platform(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& pd, const In3<S>& pdd,
-                            DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
-  mo = DeltaMotion<S>();
-  if (!finite_state(p, pd, pdd)) return Status::NonFiniteInput;
-  Status st = inverse_kinematics(m, p, mo.pose);
+Status platform_motion(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& pd, const In3<S>& pdd,
+                       DeltaMotion<S>& mo, const Tolerances<S>& tol, bool with_angles, bool with_forearm_rates) noexcept {
+  Status st = finite_state(p, pd, pdd) ? solve_legs(m, p, mo.pose, with_angles) : Status::NonFiniteInput;
   if (ok(st)) st = factorize(m, mo.pose, tol);
-  if (!ok(st)) { mo = DeltaMotion<S>(); return st; }
+  if (!ok(st)) { mo.set_zero(); return st; }
   mo.pd = pd;
   mo.pdd = pdd;
   joint_velocity(mo.pose, pd, mo.thetad);
   joint_acceleration(mo.pose, pd, pdd, mo.thetad, mo.thetadd);
-  body_motion(m, mo);
-  return finite_or_reset(mo);
+  body_motion(m, mo, with_forearm_rates);
+  // The torque kernels check their own (few) outputs instead.
+  return with_angles ? finite_or_reset(mo, with_forearm_rates) : Status::Ok;
+}
+
+}  // namespace detail
+
+// Full motion from a platform state (p, pd, pdd).
+template <class S>
+Status motion_from_platform(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& pd, const In3<S>& pdd,
+                            DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
+  return detail::platform_motion(m, p, pd, pdd, mo, tol, true, true);
 }
 
 // Full motion from a joint state (theta, thetad, thetadd).
 template <class S>
 Status motion_from_joints(const DeltaModel<S>& m, const In3<S>& theta, const In3<S>& thetad,
                           const In3<S>& thetadd, DeltaMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
-  mo = DeltaMotion<S>();
-  if (!finite_state(theta, thetad, thetadd)) return Status::NonFiniteInput;
-  Status st = forward_kinematics(m, theta, mo.pose);
+  Status st = finite_state(theta, thetad, thetadd) ? forward_kinematics(m, theta, mo.pose) : Status::NonFiniteInput;
   if (ok(st)) st = factorize(m, mo.pose, tol);
-  if (!ok(st)) { mo = DeltaMotion<S>(); return st; }
+  if (!ok(st)) { mo.set_zero(); return st; }
   mo.thetad = thetad;
   mo.thetadd = thetadd;
   platform_velocity(mo.pose, thetad, mo.pd);

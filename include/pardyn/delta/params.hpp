@@ -80,6 +80,8 @@ class DeltaModel {
     out.gravity_ = Vec3<S>(S(0), S(0), -p.g0);
     out.arm_inertia_ = p.I1 + p.m1 * p.c1 * p.c1 + p.Im + p.mE * p.L * p.L;
     out.arm_gravity_lever_ = p.m1 * p.c1 / p.L + p.mE;
+    out.inv_two_L_ = S(1) / (S(2) * p.L);
+    out.closure_offset_ = (p.L * p.L - p.l * p.l) * out.inv_two_L_;
     return Status::Ok;
   }
 
@@ -91,6 +93,9 @@ class DeltaModel {
   const S& arm_inertia() const noexcept { return arm_inertia_; }
   // (m1 c1 / L + mE): gravity on the arm acts like this mass placed at the elbow.
   const S& arm_gravity_lever() const noexcept { return arm_gravity_lever_; }
+  // 1 / (2 L) and (L^2 - l^2) / (2 L): the constants of the leg closure a cos - c sin = K.
+  const S& inv_two_L() const noexcept { return inv_two_L_; }
+  const S& closure_offset() const noexcept { return closure_offset_; }
 
   // Copy with `mass` added to the platform (payload); `mass` must be finite and >= 0.
   Status with_payload(const S& mass, DeltaModel& out) const noexcept {
@@ -125,7 +130,7 @@ class DeltaModel {
  private:
   DeltaParams<S> p_;
   Vec3<S> e_[3], u_[3], gravity_;
-  S arm_inertia_ = S(0), arm_gravity_lever_ = S(0);
+  S arm_inertia_ = S(0), arm_gravity_lever_ = S(0), inv_two_L_ = S(0), closure_offset_ = S(0);
 };
 
 }  // namespace delta
