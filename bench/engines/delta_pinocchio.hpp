@@ -52,8 +52,7 @@ class PinocchioDeltaRoute {
  public:
   explicit PinocchioDeltaRoute(const pardyn::delta::DeltaModel<double>& m)
       : delta_(m), model_(build_pinocchio_delta(m)), data_(model_), J6_(6, kTreeDof), Jc_(9, kTreeDof),
-        A_(kTreeDof, kTreeDof), lu_(kTreeDof), q_(kTreeDof), v_(kTreeDof), a_(kTreeDof), zero_(kTreeDof),
-        x_(kTreeDof) {
+        q_(kTreeDof), v_(kTreeDof), a_(kTreeDof), zero_(kTreeDof) {
     for (int i = 0; i < 3; ++i) {
       tip_[i] = model_.getFrameId("tip_" + std::to_string(i));
       plat_[i] = model_.getFrameId("platform_" + std::to_string(i));
@@ -65,7 +64,7 @@ class PinocchioDeltaRoute {
   const pinocchio::Model& model() const { return model_; }
   const Eigen::VectorXd& q() const { return q_; }
   const Eigen::VectorXd& v() const { return v_; }
-  const Eigen::VectorXd& lambda_and_tau() const { return x_; }
+  const TreeVector& tau_and_lambda() const { return x_; }
 
   // Actuator torques for the platform state (p, pd, pdd); false if p is out of reach.
   bool inverse_dynamics(const Eigen::Vector3d& p, const Eigen::Vector3d& pd, const Eigen::Vector3d& pdd,
@@ -102,7 +101,7 @@ class PinocchioDeltaRoute {
       const Eigen::Matrix3d Jl = Jc_.block<3, 3>(3 * i, k);
       a_.segment<3>(k) = Jl.partialPivLu().solve(-Jc_.block<3, 3>(3 * i, 0) * pdd - gamma);
     }
-    // RNEA on the tree, then tau_tree = S^T tau + J_c^T lambda.
+    // RNEA on the tree, then tau_tree = S^T tau + J_c^T lambda (a fixed-size 12 x 12 LU).
     pin::rnea(model_, data_, q_, v_, a_);
     A_.setZero();
     for (int i = 0; i < 3; ++i) A_(leg_index(i), i) = 1;
@@ -118,9 +117,11 @@ class PinocchioDeltaRoute {
   pinocchio::Model model_;
   pinocchio::Data data_;
   pinocchio::FrameIndex tip_[3] = {0, 0, 0}, plat_[3] = {0, 0, 0};
-  Eigen::MatrixXd J6_, Jc_, A_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::VectorXd q_, v_, a_, zero_, x_;
+  Eigen::MatrixXd J6_, Jc_;
+  Eigen::Matrix<double, kTreeDof, kTreeDof> A_;
+  Eigen::PartialPivLU<Eigen::Matrix<double, kTreeDof, kTreeDof>> lu_;
+  Eigen::VectorXd q_, v_, a_, zero_;
+  TreeVector x_;
 };
 
 }  // namespace engines

@@ -6,6 +6,7 @@ Every robot family is a class (``pardyn.Delta``, ...) whose methods take one sta
 from ._core import __version__  # the C++ version (include/pardyn/version.hpp)
 from ._core import Delta
 from ._core import CarpalWrist  # Carpal Wrist (docs/carpal.md)
+from ._core import RPS3  # 3-RPS parallel robot (docs/rps3.md)
 
 from . import trajectories
 
@@ -19,4 +20,4 @@ def _delta_to_mjcf(self, **options):
 
 Delta.to_mjcf = _delta_to_mjcf  # docs/engines.md
 
-__all__ = ["__version__", "Delta", "CarpalWrist", "trajectories"]
+__all__ = ["__version__", "Delta", "CarpalWrist", "RPS3", "trajectories"]

@@ -87,6 +87,7 @@ struct Tolerances {
 template <class S>
 class RPS3Model {
  public:
+  using Scalar = S;
   RPS3Model() noexcept { (void)create(staicu_example<S>(), *this); }
 
   // Checks the description and fills `out`; `out` is left unchanged unless Ok.

@@ -60,7 +60,10 @@ class FeedForwardPid {
     const Status st = detail::model_torque<Traits>(cm_, ref.q, ref.qd, ref.qdd, tau_ff);
     if (!ok(st)) { command.setZero(); return st; }
     act_->command_for_torque(tau_ff, ref.qd, u_ff);
-    pid_.update(ref.q - q, u_fb);
+    // Anti-windup on the saturation of the sum: the PID's share is limited to what the
+    // actuator has left beside the feed-forward.
+    const Vec lim = act_->command_limit();
+    pid_.update(ref.q - q, -lim - u_ff, lim - u_ff, u_fb);
     command = u_ff + u_fb;
     return Status::Ok;
   }

@@ -7,7 +7,7 @@
 //   IdealTorqueSet: the command is the joint torque, saturated at +-tau_max.
 // Both expose the same interface, used by the plant and by model-based controllers:
 //   armature(), rates(command, qd, current, tau, current_rate, current_used),
-//   applied(command, out), command_for_torque(tau, qd, command).
+//   applied(command, out), command_limit(), command_for_torque(tau, qd, command).
 #include "pardyn/sim/state.hpp"
 
 namespace pardyn {
@@ -55,6 +55,13 @@ class DCMotorSet {
   const DCMotorParams<S>& motor(int i) const noexcept { return m_[i]; }
   // Rotor inertia reflected to the joints, n^2 J.
   const Vec& armature() const noexcept { return armature_; }
+
+  // Symmetric command limit per joint: the supply voltage.
+  Vec command_limit() const noexcept {
+    Vec v;
+    for (int i = 0; i < N; ++i) v(i) = m_[i].v_supply;
+    return v;
+  }
 
   // Voltage the H-bridge applies for a commanded voltage.
   void applied(const Vec& command, Vec& v) const noexcept {
@@ -119,6 +126,7 @@ class IdealTorqueSet {
 
   const Vec& armature() const noexcept { return armature_; }
   const Vec& tau_max() const noexcept { return tau_max_; }
+  Vec command_limit() const noexcept { return tau_max_; }
 
   void applied(const Vec& command, Vec& tau) const noexcept {
     const Vec lo = -tau_max_;

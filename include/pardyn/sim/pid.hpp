@@ -62,19 +62,30 @@ class Pid {
 
   // One sample: error e = reference - measurement; returns the saturated output.
   void update(const Vec& e, Vec& u) noexcept {
+    const Vec hi = g_.u_max;
+    const Vec lo = -g_.u_max;
+    update(e, lo, hi, u);
+  }
+
+  // The same with the output held in [lo, hi] as well (lo <= 0 <= hi is not required): a
+  // caller that adds its own term c to u passes lo = -u_sat - c, hi = u_sat - c, so that
+  // anti-windup acts on the saturation of the sum.
+  void update(const Vec& e, const Vec& lo_in, const Vec& hi_in, Vec& u) noexcept {
     if (!primed_) { prev_error_ = e; primed_ = true; }
     for (int i = 0; i < N; ++i) {
       const S nd = g_.n(i) * dt_;
       deriv_(i) = (deriv_(i) + g_.kd(i) * g_.n(i) * (e(i) - prev_error_(i))) / (S(1) + nd);
       const S raw = g_.kp(i) * e(i) + integral_(i) + deriv_(i);
-      const S lim = g_.u_max(i);
-      const S sat = raw > lim ? lim : (raw < -lim ? -lim : raw);
+      const S hi = hi_in(i) < g_.u_max(i) ? hi_in(i) : g_.u_max(i);
+      const S lo_cap = lo_in(i) > -g_.u_max(i) ? lo_in(i) : -g_.u_max(i);
+      const S lo = lo_cap < hi ? lo_cap : hi;
+      const S sat = raw > hi ? hi : (raw < lo ? lo : raw);
       u(i) = sat;
       const S di = g_.ki(i) * e(i);
       if (g_.anti_windup == AntiWindup::BackCalculation) {
         integral_(i) += dt_ * (di + g_.kaw(i) * (sat - raw));
       } else {
-        const bool outward = (raw > lim && di > S(0)) || (raw < -lim && di < S(0));
+        const bool outward = (raw > hi && di > S(0)) || (raw < lo && di < S(0));
         if (!outward) integral_(i) += dt_ * di;
       }
     }

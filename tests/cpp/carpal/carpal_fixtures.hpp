@@ -1,6 +1,7 @@
 #pragma once
 // Random reachable, well-conditioned states of a Carpal Wrist, seeded so runs repeat.
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include <pardyn/carpal.hpp>
@@ -24,14 +25,14 @@ inline CarpalModel<double> loaded_wrist() {
   p.base_leg.inertia = Vec3<double>(2e-6, 3.0e-5, 2.9e-5);
   p.distal_leg.mass = 0.045;
   p.distal_leg.com = 0.040;
-  p.distal_leg.inertia = Vec3<double>(1.5e-6, 2.0e-5, 1.8e-5);
+  p.distal_leg.inertia = Vec3<double>(1.5e-6, 2.0e-5, 1.9e-5);
   p.node_mass = 0.015;
   p.rotor_inertia = 3e-6;
   p.tool_com = Vec3<double>(0.004, -0.003, 0.02);
   p.tool_inertia << 1.546e-3, 1e-5, -2e-5, 1e-5, 0.814e-3, 3e-5, -2e-5, 3e-5, 0.83e-3;
   p.gravity = Vec3<double>(2.0, -4.0, -8.5);
   CarpalModel<double> m;
-  (void)CarpalModel<double>::create(p, m);
+  if (!pardyn::ok(CarpalModel<double>::create(p, m))) std::abort();  // a fixture that silently fell back would test nothing
   return m;
 }
 

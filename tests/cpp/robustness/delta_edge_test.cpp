@@ -434,3 +434,52 @@ TEST(DeltaEdgeDouble, CastToFloatReportsParametersInvalidInFloat) {
 }
 
 }  // namespace
+
+namespace {
+
+// Branch switches. IK always takes the elbow-out root (lever d_i > 0), so along any path in
+// the workspace theta is continuous; FK takes the root below the plane of the three sphere
+// centres, which is IK's pose wherever the platform is below the elbows; above the elbows FK
+// returns the other (mirror) assembly, a documented switch a controller must not cross.
+TEST(DeltaEdgeDouble, BranchChoiceIsContinuousAndFkMatchesIkBelowTheElbows) {
+  using namespace pardyn;
+  using namespace pardyn::delta;
+  DeltaModel<double> m;
+  const Vec3<double> a(-0.45, 0.3, -0.6), b(0.4, -0.35, -1.1);
+  Vec3<double> prev;
+  bool have_prev = false;
+  const int n = 4000;
+  int below = 0, matched = 0;
+  for (int k = 0; k <= n; ++k) {
+    const Vec3<double> p = a + (b - a) * (double(k) / n);
+    DeltaPose<double> pose;
+    if (!ok(inverse_kinematics(m, p, pose))) { have_prev = false; continue; }
+    for (int i = 0; i < 3; ++i) EXPECT_GT(pose.legs[i].lever, 0) << "elbow-out branch";
+    // A step of |b - a| / n ~ 2.7e-4 m moves theta by well under 0.01 rad away from the boundary.
+    if (have_prev && ok(factorize(m, pose))) EXPECT_LT((pose.theta - prev).cwiseAbs().maxCoeff(), 0.05) << k;
+    prev = pose.theta;
+    have_prev = true;
+    double elbow_z = 0;
+    for (int i = 0; i < 3; ++i) elbow_z = std::min(elbow_z, -m.params().L * pose.legs[i].sin_theta);
+    if (p.z() < elbow_z) {
+      ++below;
+      Vec3<double> q;
+      ASSERT_EQ(forward_kinematics(m, pose.theta, q), Status::Ok);
+      matched += (q - p).norm() < 1e-9;
+    }
+  }
+  EXPECT_GT(below, 1000);
+  EXPECT_EQ(matched, below) << "FK must return IK's assembly below the elbows";
+  // Above the elbows (platform raised between the arms), FK gives the mirror assembly:
+  // a valid closed pose, not the one IK started from.
+  const Vec3<double> high(0, 0, -0.05);
+  Vec3<double> th, q;
+  if (ok(inverse_kinematics(m, high, th))) {
+    ASSERT_EQ(forward_kinematics(m, th, q), Status::Ok);
+    DeltaPose<double> pose;
+    ASSERT_EQ(forward_kinematics(m, th, pose), Status::Ok);
+    EXPECT_LT(pardyn_test::delta_closure_residual(m, pose), 1e-9);
+  }
+}
+
+}  // namespace
