@@ -8,6 +8,7 @@ from ._core import Delta
 from ._core import CarpalWrist  # Carpal Wrist (docs/carpal.md)
 from ._core import RPS3  # 3-RPS parallel robot (docs/rps3.md)
 
+from . import sim  # closed-loop simulation (docs/simulation.md)
 from . import trajectories
 
 
@@ -20,4 +21,4 @@ def _delta_to_mjcf(self, **options):
 
 Delta.to_mjcf = _delta_to_mjcf  # docs/engines.md
 
-__all__ = ["__version__", "Delta", "CarpalWrist", "RPS3", "trajectories"]
+__all__ = ["__version__", "Delta", "CarpalWrist", "RPS3", "sim", "trajectories"]

@@ -1,0 +1,85 @@
+"""pardyn.sim: the closed-loop simulation front (docs/simulation.md)."""
+import math
+
+import numpy as np
+import pytest
+
+import pardyn
+import pardyn.sim as sim
+
+
+@pytest.fixture(scope="module")
+def ruu():
+    return sim.ruu_delta()
+
+
+def test_ruu_geometry_from_the_paper(ruu):
+    assert ruu.R == pytest.approx(0.46072 * math.sqrt(3) / 6)
+    assert ruu.r == pytest.approx(0.1645 / math.sqrt(3))
+    assert ruu.m2 == pytest.approx(0.67854)
+    np.testing.assert_allclose(np.degrees(ruu.gamma), [-90, 30, 150])
+
+
+def test_recorded_platform_is_forward_kinematics_of_the_joints(ruu):
+    res = sim.simulate(ruu, 1.0, platform=sim.circle(0.1), motors=sim.DCMotor(gear=30),
+                       controller=sim.PID.paper(gear=30), joint_damping=0.01, record_every=10)
+    assert res.status == "ok" and res.steps == 1000
+    assert res.t.shape == (101,) and res.q.shape == (101, 3)
+    np.testing.assert_allclose(res.p, ruu.forward_kinematics(res.q), atol=1e-12)
+    np.testing.assert_allclose(res.q_ref, ruu.inverse_kinematics(res.p_ref), atol=1e-12)
+    assert np.all(np.abs(res.applied) <= 24.0 + 1e-12)
+
+
+def test_free_swing_conserves_energy_measured_from_the_delta_bindings():
+    # tau = 0 (zero gains, torque sources), no damping: T + U from Delta.mass_matrix and the
+    # platform/arm heights must stay constant. The pendulum robot of the C++ energy test.
+    robot = pardyn.Delta(R=0.4, r=0.05, L=0.3, l=0.6, m1=4.0, m2=0.2, mP=0.3, mE=0.05)
+    start = robot.inverse_kinematics(np.array([0.03, 0.02, -0.785]))
+    res = sim.simulate(robot, 5.0, joint=sim.hold(start), motors=None, controller=sim.PID(), preload=False,
+                       record_every=10)
+    assert res.status == "ok"
+    M = robot.mass_matrix(res.q)
+    T = 0.5 * np.einsum("ni,nij,nj->n", res.qd, M, res.qd)
+    p = robot.forward_kinematics(res.q)
+    zE = -robot.L * np.sin(res.q)
+    U = robot.g * (robot.mP * p[:, 2] + (-robot.m1 * robot.c1 * np.sin(res.q) + robot.mE * zE
+                                         + robot.m2 * 0.5 * (zE + p[:, 2:3])).sum(axis=1))
+    E = T + U
+    assert T.max() > 0.05
+    assert np.abs(E - E[0]).max() < 1e-8 * T.max() + 1e-12
+
+
+def test_computed_torque_beats_pid_under_payload(ruu):
+    common = dict(platform=sim.circle(0.1), payload=10.0, motors=sim.DCMotor(gear=30), joint_damping=0.01)
+    pid = sim.simulate(ruu, 4.0, controller=sim.PID.paper(gear=30), **common)
+    ct = sim.simulate(ruu, 4.0, controller=sim.ComputedTorque(wn=30), **common)
+    late = pid.t > 1.0
+    e_pid = np.sqrt(np.mean(pid.platform_error[late] ** 2))
+    e_ct = np.sqrt(np.mean(ct.platform_error[late] ** 2))
+    assert e_ct < 0.2 * e_pid
+    # A model that ignores the payload buys less.
+    blind = sim.simulate(ruu, 4.0, controller=sim.ComputedTorque(wn=30, controller_payload=0.0), **common)
+    assert np.sqrt(np.mean(blind.platform_error[late] ** 2)) > 2 * e_ct
+
+
+def test_feedforward_pid_and_integrators(ruu):
+    common = dict(platform=sim.circle(0.1), payload=3.0, motors=sim.DCMotor(gear=30), joint_damping=0.01)
+    fb = sim.simulate(ruu, 3.0, controller=sim.PID.paper(gear=30), **common)
+    ff = sim.simulate(ruu, 3.0, controller=sim.PID.paper(gear=30, feedforward=True), **common)
+    late = fb.t > 1.0
+    assert ff.platform_error[late].max() < fb.platform_error[late].max()
+    eu = sim.simulate(ruu, 3.0, controller=sim.PID.paper(gear=30), integrator="semi_implicit_euler", dt=2e-4,
+                      control_every=5, **common)
+    # same 1 kHz controller, a finer semi-implicit Euler plant: the same response to ~1e-4 m
+    assert np.abs(eu.p[::5] - fb.p).max() < 1e-3
+
+
+def test_errors_are_reported(ruu):
+    with pytest.raises(ValueError, match="reference sample"):
+        sim.simulate(ruu, 0.1, platform=sim.circle(5.0))
+    with pytest.raises(ValueError, match="integrator"):
+        sim.simulate(ruu, 0.1, platform=sim.circle(0.1), integrator="euler")
+    with pytest.raises(ValueError, match="exactly one"):
+        sim.simulate(ruu, 0.1)
+    with pytest.raises(ValueError, match="invalid motor"):
+        sim.simulate(ruu, 0.1, platform=sim.circle(0.1), motors=sim.DCMotor(R=0))
