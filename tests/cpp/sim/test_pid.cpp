@@ -104,6 +104,16 @@ TEST(SimPid, ClampingHoldsTheIntegralWhileSaturated) {
   EXPECT_NEAR(u(0), -1.0, 1e-12);
 }
 
+// Limits passed per call (the share a feed-forward leaves): output and anti-windup use them.
+TEST(SimPid, PerCallLimitsBoundOutputAndIntegral) {
+  PidD pid;
+  ASSERT_EQ(PidD::create(Gains::uniform(10, 50, 0, 100, 24.0), 1e-3, pid), pardyn::Status::Ok);
+  V1 u;
+  for (int k = 0; k < 1000; ++k) pid.update(V1::Constant(1.0), V1::Constant(-24.0 - 20.0), V1::Constant(24.0 - 20.0), u);
+  EXPECT_DOUBLE_EQ(u(0), 4.0);                  // 24 V supply minus a 20 V feed-forward
+  EXPECT_DOUBLE_EQ(pid.integral()(0), 0.0);     // held: the sum is saturated
+}
+
 TEST(SimPid, BackCalculationSettlesAtItsFixedPoint) {
   Gains g = Gains::uniform(10, 50, 0, 100, 2.0);
   g.anti_windup = pardyn::sim::AntiWindup::BackCalculation;
