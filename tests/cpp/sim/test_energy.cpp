@@ -20,7 +20,7 @@ struct DriftResult {
   bool ok = true;
 };
 
-// The pendulum Delta released at rest 3.6 cm from its hanging equilibrium swings for
+// The pendulum Delta released at rest about 4 cm from its hanging equilibrium swings for
 // `duration` seconds; motor armature 0.01 kg m^2 at every joint (part of T).
 DriftResult free_swing(pardyn::sim::Integrator method, double h, double duration) {
   const auto m = simtest::model(simtest::pendulum_params());
