@@ -117,3 +117,21 @@ def test_tool_motion_inverts_joint_motion(wrist):
     np.testing.assert_allclose(x2, x, atol=1e-12)
     np.testing.assert_allclose(xd2, xd, rtol=1e-9, atol=1e-10)
     np.testing.assert_allclose(xdd2, xdd, rtol=1e-8, atol=1e-8)
+
+
+def test_prototype_example_runs_and_matches_the_source(tmp_path):
+    """examples/carpal_prototype.py writes its plots, and its tool-mass peak moment is of the
+    order of the ~1 N m the source reports for its geared steppers (Sec. 5.4)."""
+    import os
+    import re
+    import subprocess
+    import sys
+
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    out = subprocess.run([sys.executable, os.path.join(root, "examples", "carpal_prototype.py"), "--out-dir",
+                          str(tmp_path), "--points", "601"], capture_output=True, text=True, check=True).stdout
+    for name in ("carpal_path.png", "carpal_moments.png", "carpal_full_model.png"):
+        assert (tmp_path / name).stat().st_size > 10000
+    peak = float(re.search(r"tool-mass model: peak \|M\| = ([0-9.]+)", out).group(1))
+    full = float(re.search(r"full model: peak \|M\| = ([0-9.]+)", out).group(1))
+    assert 0.7 < peak < 1.3 and full > peak
