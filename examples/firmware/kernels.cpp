@@ -1,6 +1,8 @@
 // Out-of-line instances of the pardyn kernels for the firmware (see kernels.hpp).
 #include "kernels.hpp"
 
+#include "pardyn/delta.hpp"
+
 namespace pardyn_fw {
 namespace {
 pardyn::delta::DynamicsOptions<Scalar> complete_lagrange() noexcept {

@@ -2,7 +2,7 @@
 // The pardyn kernels this firmware calls, each behind one non-inlined function: one call
 // of such a function is the unit whose flash, stack and instruction count docs/embedded.md
 // reports. PARDYN_FW_SCALAR is float on the Cortex-M4F build and double on the Cortex-M7.
-#include "pardyn/delta.hpp"
+#include "pardyn/delta/params.hpp"  // the model type only: callers need not parse the kernels
 
 #ifndef PARDYN_FW_SCALAR
 #define PARDYN_FW_SCALAR float

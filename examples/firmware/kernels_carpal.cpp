@@ -2,6 +2,10 @@
 #include "kernels_families.hpp"
 
 #if PARDYN_FW_WITH_CARPAL
+#include "pardyn/carpal/dynamics.hpp"
+#endif
+
+#if PARDYN_FW_WITH_CARPAL
 namespace pardyn_fw {
 
 __attribute__((noinline)) pardyn::Status carpal_inverse_kinematics(const CarpalModel& m, const Vec3& x,

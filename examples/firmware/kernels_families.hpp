@@ -5,10 +5,10 @@
 #include "kernels.hpp"
 
 #if PARDYN_FW_WITH_RPS3
-#include "pardyn/rps3/dynamics.hpp"
+#include "pardyn/rps3/params.hpp"
 #endif
 #if PARDYN_FW_WITH_CARPAL
-#include "pardyn/carpal/dynamics.hpp"
+#include "pardyn/carpal/params.hpp"
 #endif
 
 namespace pardyn_fw {

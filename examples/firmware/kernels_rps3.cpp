@@ -2,6 +2,10 @@
 #include "kernels_families.hpp"
 
 #if PARDYN_FW_WITH_RPS3
+#include "pardyn/rps3/dynamics.hpp"
+#endif
+
+#if PARDYN_FW_WITH_RPS3
 namespace pardyn_fw {
 
 __attribute__((noinline)) pardyn::Status rps3_inverse_kinematics(const RPS3Model& m, const Vec3& x, Vec3& q) noexcept {

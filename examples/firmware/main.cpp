@@ -8,6 +8,7 @@
 
 #include "kernels.hpp"
 #include "kernels_families.hpp"
+#include "pardyn/delta/kinematics.hpp"  // motion_from_platform, for the joint rates
 #include "measure.hpp"
 #include "semihosting.hpp"
 #include "setpoint.hpp"
