@@ -10,11 +10,6 @@
 namespace pardyn {
 namespace carpal {
 
-// Input vectors are taken as In3<S> so that the scalar is deduced from the model (or pose)
-// alone and callers may pass Eigen expressions (Vec3d::Zero(), a + b, ...).
-template <class T> struct NonDeducedVec { using type = T; };
-template <class S> using In3 = typename NonDeducedVec<Vec3<S>>::type;
-
 // Inertia of one leg (base or distal): a rigid body with its centre of mass on the leg line
 // at distance `com` from its plate joint, principal inertia about the centre of mass in the
 // leg triad (along the leg from plate joint to midplane node, along the plate revolute axis,
