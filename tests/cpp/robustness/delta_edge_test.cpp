@@ -446,7 +446,7 @@ TEST(DeltaEdgeDouble, BranchChoiceIsContinuousAndFkMatchesIkBelowTheElbows) {
   using namespace pardyn::delta;
   DeltaModel<double> m;
   const Vec3<double> a(-0.45, 0.3, -0.6), b(0.4, -0.35, -1.1);
-  Vec3<double> prev;
+  Vec3<double> prev = Vec3<double>::Zero();
   bool have_prev = false;
   const int n = 4000;
   int below = 0, matched = 0;
@@ -456,7 +456,9 @@ TEST(DeltaEdgeDouble, BranchChoiceIsContinuousAndFkMatchesIkBelowTheElbows) {
     if (!ok(inverse_kinematics(m, p, pose))) { have_prev = false; continue; }
     for (int i = 0; i < 3; ++i) EXPECT_GT(pose.legs[i].lever, 0) << "elbow-out branch";
     // A step of |b - a| / n ~ 2.7e-4 m moves theta by well under 0.01 rad away from the boundary.
-    if (have_prev && ok(factorize(m, pose))) EXPECT_LT((pose.theta - prev).cwiseAbs().maxCoeff(), 0.05) << k;
+    if (have_prev && ok(factorize(m, pose))) {
+      EXPECT_LT((pose.theta - prev).cwiseAbs().maxCoeff(), 0.05) << k;
+    }
     prev = pose.theta;
     have_prev = true;
     double elbow_z = 0;

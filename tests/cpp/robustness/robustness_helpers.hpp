@@ -38,9 +38,10 @@ bool pose_is_zero(const pardyn::delta::DeltaPose<S>& pose) {
   return z;
 }
 
+// The fields inverse / forward kinematics fill (rods_inv and the measures are factorize's).
 template <class S>
 bool pose_is_finite(const pardyn::delta::DeltaPose<S>& pose) {
-  bool f = all_finite(pose.p) && all_finite(pose.theta) && all_finite(pose.rods_inv);
+  bool f = all_finite(pose.p) && all_finite(pose.theta);
   for (const auto& leg : pose.legs) f = f && all_finite(leg.rod) && all_finite(leg.arm) && all_finite(leg.tangent);
   return f;
 }
