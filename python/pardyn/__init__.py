@@ -19,6 +19,14 @@ def _delta_to_mjcf(self, **options):
     return to_mjcf(self, **options)
 
 
+def _rps3_to_mjcf(self, actuation="revolute", **options):
+    """MJCF of this 3-RPS, spherical joints closed by equality constraints, motors on the
+    revolutes or the prismatics; options as pardyn.engines.mjcf_rps3.to_mjcf_rps3."""
+    from .engines.mjcf_rps3 import to_mjcf_rps3
+    return to_mjcf_rps3(self, actuation=actuation, **options)
+
+
 Delta.to_mjcf = _delta_to_mjcf  # docs/engines.md
+RPS3.to_mjcf = _rps3_to_mjcf
 
 __all__ = ["__version__", "Delta", "CarpalWrist", "RPS3", "sim", "trajectories"]
