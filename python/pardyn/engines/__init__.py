@@ -5,7 +5,8 @@
 - ``to_mjcf``: the Delta as a MuJoCo model, loops closed by equality constraints.
 - ``tree_configuration``: the tree's coordinates (shared by both) for a platform position.
 - ``PinocchioRPS3``: the 3-RPS as a Pinocchio spanning tree (platform with 3 prismatic + 3
-  Euler revolutes, legs revolute + prismatic) with its three spherical-joint closures.
+  Euler revolutes, legs revolute + prismatic) with its three spherical-joint closures;
+  ``mjcf_rps3.to_mjcf_rps3`` (``pardyn.RPS3.to_mjcf``) its MuJoCo model.
 
 Pinocchio is imported only when its model is asked for, so the MJCF export works without it.
 """
