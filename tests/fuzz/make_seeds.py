@@ -48,7 +48,28 @@ def delta():
     write("delta", "raw_double_modelA_tol", bytes([2]) + bytes([4 | 8]) + raw("d", [2 / 3, 1e-4, 1e-4] + state))
 
 
+def rps3():
+    # x, xd, xdd, q, qd, qdd (rps3_fuzz.cpp); q near the central configuration (q = 0 there)
+    state = [1.2, 0.05, -0.03, 0.1, -0.2, 0.05, 1.0, -2.0, 0.5, 0.01, -0.02, 0.015, 0.1, 0.05, -0.1, 1.0, 0.5, -1.0]
+    ranges = [(-0.5, 2.5)] * 3 + [(-5, 5)] * 3 + [(-50, 50)] * 3 + [(-1, 1)] * 3 + [(-5, 5)] * 3 + [(-50, 50)] * 3
+    for kind in range(4):  # scheme x method
+        write("rps3", f"raw_double_kind{kind}", bytes([2, kind]) + raw("d", state))
+        write("rps3", f"mapped_double_kind{kind}", bytes([0, kind]) + mapped(state, ranges))
+        write("rps3", f"raw_float_kind{kind}", bytes([3, kind]) + raw("f", state))
+    write("rps3", "raw_double_seeded", bytes([2, 8 | 1]) + raw("d", state + [1.2, 0.0, 0.0]))
+
+
+def carpal():
+    # x = (alpha, beta, plunge), xd, xdd, theta, thetad, thetadd (carpal_fuzz.cpp)
+    state = [0.2, 0.3, 0.064, 0.1, -0.1, 0.01, 1.0, 0.5, -0.1, 2.0, 2.1, 1.9, 0.3, -0.2, 0.1, 2.0, -1.0, 0.5]
+    ranges = [(-3.2, 3.2)] * 3 + [(-5, 5)] * 3 + [(-50, 50)] * 3 + [(-3.2, 3.2)] * 3 + [(-5, 5)] * 3 + [(-50, 50)] * 3
+    for method in range(2):
+        write("carpal", f"raw_double_method{method}", bytes([2, method]) + raw("d", state))
+        write("carpal", f"mapped_double_method{method}", bytes([0, method]) + mapped(state, ranges))
+        write("carpal", f"raw_float_method{method}", bytes([3, method]) + raw("f", state))
+
+
 if __name__ == "__main__":
-    families = {"delta": delta}
+    families = {"delta": delta, "rps3": rps3, "carpal": carpal}
     for name in (sys.argv[1:] or families):
         families[name]()
