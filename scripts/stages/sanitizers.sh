@@ -2,14 +2,16 @@
 # Stage of scripts/test.sh: the whole C++ test suite built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (-fno-sanitize-recover=all: the first finding fails the test),
 # in its own build tree build-asan/. Eigen's own assertions stay on (no NDEBUG), so an
-# out-of-range coefficient access fails too. docs/robustness.md, "Sanitizers".
+# out-of-range coefficient access fails too. -O0 -g1: the dual-number Carpal tests compile
+# at least twice as fast as at -O1 under ASan (80 s vs > 150 s of CPU), which dominates the
+# stage. docs/robustness.md, "Sanitizers".
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 JOBS=${JOBS:-$(nproc)}
 BUILD=${PARDYN_ASAN_BUILD:-build-asan}
 
-echo "-- sanitizers: configure $BUILD (ASan + UBSan, -O1 -g, assertions on)"
-cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+echo "-- sanitizers: configure $BUILD (ASan + UBSan, -O0 -g1, assertions on)"
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" \
   -DPARDYN_SANITIZE=ON -DPARDYN_BUILD_TESTS=ON -DPARDYN_BUILD_BENCHMARKS=OFF -DPARDYN_BUILD_EXAMPLES=OFF \
   >/dev/null || { echo "sanitizers: configure failed"; exit 1; }
 cmake --build "$BUILD" -j "$JOBS" || { echo "sanitizers: build failed"; exit 1; }
