@@ -84,6 +84,18 @@ struct RPS3Traits {
     if (ok(st)) st = rps3::efforts(m, mo, A, opt, tau);
     if (!ok(st)) tau.setZero();
   }
+
+  // Optional part of the contract (simulator energy monitor, generic tests).
+  static Scalar kinetic_energy(const Model& m, const Configuration& pose, const JointVector& qd,
+                               const Options&) noexcept {
+    RPS3Motion<S> mo;
+    mo.pose = pose;
+    (void)platform_motion(m, Vec3<S>(jacobian_inverse(pose, A) * qd), Vec3<S>(Vec3<S>::Zero()), mo);
+    return rps3::kinetic_energy(m, mo);
+  }
+  static Scalar potential_energy(const Model& m, const Configuration& pose, const Options&) noexcept {
+    return rps3::potential_energy(m, pose);
+  }
 };
 
 template <class S> using RevoluteTraits = RPS3Traits<S, Actuation::Revolute>;

@@ -139,6 +139,12 @@ TEST(Rps3Dynamics, JointSpaceTermsThroughGenericKernels) {
       EXPECT_GT(M.ldlt().vectorD().minCoeff(), 0.0);
       // The kinetic energy is the quadratic form of M.
       EXPECT_NEAR(0.5 * qd.dot(M * qd), kinetic_energy(kModel, mo), 1e-9 * kinetic_energy(kModel, mo));
+      RPS3Pose<double> pose;
+      ASSERT_EQ(forward_kinematics(kModel, a, q, o.seed, pose), Status::Ok);
+      const double T = a == Actuation::Revolute ? RevoluteTraits<double>::kinetic_energy(kModel, pose, qd, o)
+                                                : PrismaticTraits<double>::kinetic_energy(kModel, pose, qd, o);
+      EXPECT_NEAR(T, kinetic_energy(kModel, mo), 1e-9 * T);
+      EXPECT_NEAR(RevoluteTraits<double>::potential_energy(kModel, pose, o), potential_energy(kModel, mo.pose), 1e-9);
       ASSERT_EQ(forward_dynamics(kModel, a, q, qd, tau_joint, qdd_back, o), Status::Ok);
       EXPECT_LT(rel_err(qdd_back, qdd), 1e-8);
     }
