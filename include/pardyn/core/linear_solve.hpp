@@ -2,7 +2,6 @@
 // Fixed-size linear solves with an explicit conditioning test, so that a kernel can
 // report Status::Singular instead of dividing by a vanishing pivot.
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "pardyn/core/math.hpp"
 #include "pardyn/core/status.hpp"
@@ -36,24 +35,47 @@ PARDYN_INLINE Status inverse3(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>
   return Status::Ok;
 }
 
-// General fixed-size solve A x = b by LU with partial pivoting (no heap for fixed N).
-// The reciprocal pivot ratio min|u_ii| / max|u_ii| is the conditioning test.
+// General fixed-size solve A x = b by LU with partial pivoting, written out so that no
+// Eigen blocked kernel (whose workspace code can reference the heap) is linked in. The
+// reciprocal pivot ratio min|u_ii| / max|u_ii| is the conditioning test.
 template <class S, int N, int M>
 Status lu_solve(const Eigen::Matrix<S, N, N>& A, const Eigen::Matrix<S, N, M>& b, const S& min_pivot_ratio,
                 Eigen::Matrix<S, N, M>& x) noexcept {
-  const Eigen::PartialPivLU<Eigen::Matrix<S, N, N>> lu(A);
-  const auto& U = lu.matrixLU();
-  S lo = abs_value(U(0, 0)), hi = lo;
-  for (int i = 1; i < N; ++i) {
-    const S v = abs_value(U(i, i));
-    if (v < lo) lo = v;
-    if (v > hi) hi = v;
+  Eigen::Matrix<S, N, N> LU = A;
+  x = b;
+  S lo = S(0), hi = S(0);
+  for (int k = 0; k < N; ++k) {
+    int piv = k;
+    S best = abs_value(LU(k, k));
+    for (int i = k + 1; i < N; ++i) {
+      const S v = abs_value(LU(i, k));
+      if (v > best) { best = v; piv = i; }
+    }
+    if (piv != k) {
+      LU.row(k).swap(LU.row(piv));
+      x.row(k).swap(x.row(piv));
+    }
+    if (k == 0 || best < lo) lo = best;
+    if (k == 0 || best > hi) hi = best;
+    if (!(best > S(0))) break;
+    const S inv = S(1) / LU(k, k);
+    for (int i = k + 1; i < N; ++i) {
+      const S f = LU(i, k) * inv;
+      for (int j = k + 1; j < N; ++j) LU(i, j) -= f * LU(k, j);
+      for (int c = 0; c < M; ++c) x(i, c) -= f * x(k, c);
+    }
   }
   if (!(hi > S(0)) || !(lo >= min_pivot_ratio * hi)) {
     x.setZero();
     return Status::Singular;
   }
-  x = lu.solve(b);
+  for (int k = N - 1; k >= 0; --k) {
+    for (int c = 0; c < M; ++c) {
+      S v = x(k, c);
+      for (int j = k + 1; j < N; ++j) v -= LU(k, j) * x(j, c);
+      x(k, c) = v / LU(k, k);
+    }
+  }
   // A NaN pivot escapes the min/max test above, and a NaN or huge right-hand side (or a
   // tiny matrix) gives a non-finite x: never return that as Ok.
   if (!all_finite(x)) {
