@@ -62,8 +62,13 @@ void run(Reader& in, std::uint8_t flags) {
   check_outputs(ok(st), v, "inverse_kinematics");
   CarpalPose<S> pose;
   st = forward_kinematics(m, th, pose, opt.tol);
-  check_outputs(ok(st), pose.normal, "forward_kinematics normal");
-  check_outputs(ok(st), pose.centre, "forward_kinematics centre");
+  // A failed pose is reset to the default CarpalPose (normal = z, R = identity), not zeros.
+  if (ok(st)) {
+    PARDYN_FUZZ_CHECK(pardyn_fuzz::finite(pose.normal) && pardyn_fuzz::finite(pose.centre), "forward_kinematics finite");
+  } else {
+    PARDYN_FUZZ_CHECK(pose.normal == Vec3<S>::UnitZ() && pardyn_fuzz::zero(pose.centre) && pardyn_fuzz::zero(pose.theta),
+                      "forward_kinematics reset");
+  }
   if (ok(st)) {
     for (int i = 0; i < 3; ++i) {
       const double res = std::abs(pose.normal.template cast<double>().dot(pose.legs[i].node.template cast<double>()) -

@@ -35,7 +35,7 @@ void check_closure(const DeltaModel<S>& m, const DeltaPose<S>& pose, const char*
 }
 
 // Velocity closure n_i . (pd - t_i thetad_i) = 0 of a motion, relative to its terms
-// (norms in double: a float norm of 1e-24 values underflows).
+// (L1 norms in double: a Euclidean norm of 1e-24 floats or 1e-200 doubles underflows).
 template <class S>
 void check_velocity_closure(const DeltaMotion<S>& mo) {
   const Eigen::Vector3d pd = mo.pd.template cast<double>();
@@ -44,7 +44,8 @@ void check_velocity_closure(const DeltaMotion<S>& mo) {
     const Eigen::Vector3d n = leg.rod.template cast<double>(), t = leg.tangent.template cast<double>();
     const double thd = double(mo.thetad(i));
     const double res = std::abs(n.dot(pd) - n.dot(t) * thd);
-    const double size = n.norm() * (pd.norm() + t.norm() * std::abs(thd));
+    // L1 norms: a squared norm of 1e-200 components underflows even in double.
+    const double size = n.lpNorm<1>() * (pd.lpNorm<1>() + t.lpNorm<1>() * std::abs(thd));
     // Gradual underflow: each operation on denormals may lose up to denorm_min absolutely.
     const double floor = 1e3 * double(std::numeric_limits<S>::denorm_min()) * (1 + n.norm()) *
                          (1 + mo.pose.rods_inv.template cast<double>().norm());
