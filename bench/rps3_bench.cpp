@@ -1,36 +1,10 @@
 // Google Benchmark of every 3-RPS kernel in double and float (docs/performance.md, "3-RPS").
-#include <benchmark/benchmark.h>
-
-#include <string>
-
+#include "benchmark_table.hpp"
 #include "rps3_kernels.hpp"
 
-namespace {
-
-template <class S>
-void register_all(const char* scalar) {
-  static const pardyn_bench_rps3::RPS3States<S> states;
-  int n = 0;
-  const auto* list = pardyn_bench_rps3::kernels<S>(n);
-  for (int i = 0; i < n; ++i) {
-    const auto kernel = list[i];
-    benchmark::RegisterBenchmark((std::string("rps3/") + kernel.name + "/" + scalar).c_str(), [kernel](benchmark::State& st) {
-      int k = 0;
-      for (auto _ : st) {
-        benchmark::DoNotOptimize(kernel.run(states, k));
-        k = (k + 1) & (pardyn_bench_rps3::RPS3States<S>::kCount - 1);
-      }
-    });
-  }
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  register_all<double>("double");
-  register_all<float>("float");
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  using namespace pardyn_bench_rps3;
+  pardyn_bench::register_table<RPS3States<double>>("rps3", "double", &kernels<double>);
+  pardyn_bench::register_table<RPS3States<float>>("rps3", "float", &kernels<float>);
+  return pardyn_bench::run_benchmarks(argc, argv);
 }
