@@ -191,6 +191,8 @@ Status forward_kinematics(const DeltaModel<S>& m, const In3<S>& theta, DeltaPose
   if (!(h2 >= S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
   const S mu = sqrt(h2 / n2);
   const Vec3<S> p = C[0] + X_rel - (nrm.z() >= S(0) ? mu : -mu) * nrm;
+  // h2 / n2 overflows for extreme legal geometry (a forearm of 1e17 m in float).
+  if (!pardyn::detail::all_finite(p)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
   for (int i = 0; i < 3; ++i) detail::fill_leg(m, i, p, ct[i], st[i], pose.legs[i]);
   pose.p = p;
   pose.theta = theta;
