@@ -20,12 +20,13 @@ struct DynamicsOptions {
 };
 
 template <class S>
-void efforts(const CarpalModel<S>& m, const CarpalMotion<S>& mo, const DynamicsOptions<S>& opt, Vec3<S>& tau) noexcept {
+Status efforts(const CarpalModel<S>& m, const CarpalMotion<S>& mo, const DynamicsOptions<S>& opt, Vec3<S>& tau) noexcept {
   switch (opt.method) {
-    case Method::VirtualWork: virtual_work(m, mo, tau); return;
-    case Method::Lagrange: lagrange(m, mo.pose.theta, mo.thetad, mo.thetadd, tau); return;
+    case Method::VirtualWork: return virtual_work(m, mo, tau);
+    case Method::Lagrange: lagrange(m, mo.pose.theta, mo.thetad, mo.thetadd, tau); return Status::Ok;
   }
   tau.setZero();
+  return Status::InvalidParameters;
 }
 
 // Actuator moments for a tool-space state x = (alpha, beta, p_d) and its rates.
@@ -33,10 +34,11 @@ template <class S>
 Status inverse_dynamics(const CarpalModel<S>& m, const In3<S>& x, const In3<S>& xd, const In3<S>& xdd,
                         Vec3<S>& tau, const DynamicsOptions<S>& opt = {}) noexcept {
   CarpalMotion<S> mo;
-  const Status st = motion_from_tool(m, x, xd, xdd, mo, opt.tol);
-  if (!ok(st)) { tau.setZero(); return st; }
-  efforts(m, mo, opt, tau);
-  return Status::Ok;
+  Status st = motion_from_tool(m, x, xd, xdd, mo, opt.tol);
+  if (ok(st)) st = efforts(m, mo, opt, tau);
+  if (ok(st) && !pardyn::detail::all_finite(tau)) st = Status::NonFiniteInput;  // finite rates can overflow
+  if (!ok(st)) tau.setZero();
+  return st;
 }
 
 // Traits for the generic joint-space kernels: configuration = forward kinematics + factors.
@@ -55,9 +57,12 @@ struct CarpalTraits {
     return st;
   }
 
-  static void efforts(const Model& m, const Configuration& pose, const JointVector& thetad,
-                      const JointVector& thetadd, const Options& opt, JointVector& tau) noexcept {
-    if (opt.method == Method::Lagrange) { lagrange(m, pose.theta, thetad, thetadd, tau); return; }
+  static Status efforts(const Model& m, const Configuration& pose, const JointVector& thetad,
+                        const JointVector& thetadd, const Options& opt, JointVector& tau) noexcept {
+    if (opt.method == Method::Lagrange) {
+      lagrange(m, pose.theta, thetad, thetadd, tau);
+      return Status::Ok;  // overflow is caught by the generic layer's finite check
+    }
     CarpalMotion<S> mo;
     mo.pose = pose;
     mo.thetad = thetad;
@@ -65,7 +70,7 @@ struct CarpalTraits {
     normal_velocity(pose, thetad, mo.sd);
     normal_acceleration(pose, mo.sd, thetad, thetadd, mo.sdd);
     plate_motion(mo);
-    virtual_work(m, mo, tau);
+    return virtual_work(m, mo, tau);
   }
 
   // Optional part of the contract (energy monitors, generic tests).

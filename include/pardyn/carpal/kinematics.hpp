@@ -232,7 +232,8 @@ Status factorize(const CarpalModel<S>& m, CarpalPose<S>& pose, const Tolerances<
   pose.parallel_measure = pardyn::detail::abs_value(scaled_det);
   if (!ok(par)) { pose.J.setZero(); return par; }
   for (int i = 0; i < 3; ++i) pose.J.col(i) = -pose.G_s_inv.col(i) * pose.legs[i].lever;
-  if (lo < tol.min_serial || !(pose.normal.z() > tol.min_normal_z)) return Status::Singular;
+  // !(x >= tol) also refuses a NaN measure or tolerance.
+  if (!(lo >= tol.min_serial) || !(pose.normal.z() > tol.min_normal_z)) return Status::Singular;
   return Status::Ok;
 }
 
@@ -340,6 +341,17 @@ bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept
 }
 
 // Full motion from a joint state (th, thd, thdd).
+// Finite inputs can still overflow (huge rates): a non-finite motion is reset and reported
+// as NonFiniteInput, never returned as Ok (docs/robustness.md).
+template <class S>
+Status finite_or_reset(CarpalMotion<S>& mo) noexcept {
+  const S sum = mo.thetad.sum() + mo.thetadd.sum() + mo.sd.sum() + mo.sdd.sum() + mo.Nd.sum() + mo.Ndd.sum() + mo.hd +
+                mo.hdd + mo.omega.sum() + mo.omegad.sum() + mo.centre_vel.sum() + mo.centre_acc.sum();
+  if (pardyn::detail::is_finite(sum)) return Status::Ok;
+  mo = CarpalMotion<S>();
+  return Status::NonFiniteInput;
+}
+
 template <class S>
 Status motion_from_joints(const CarpalModel<S>& m, const In3<S>& theta, const In3<S>& thetad,
                           const In3<S>& thetadd, CarpalMotion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
@@ -353,7 +365,7 @@ Status motion_from_joints(const CarpalModel<S>& m, const In3<S>& theta, const In
   normal_velocity(mo.pose, thetad, mo.sd);
   normal_acceleration(mo.pose, mo.sd, thetad, thetadd, mo.sdd);
   plate_motion(mo);
-  return Status::Ok;
+  return finite_or_reset(mo);
 }
 
 // Full motion from a tool-space state x = (alpha, beta, p_d) and its rates.
@@ -369,7 +381,7 @@ Status motion_from_tool(const CarpalModel<S>& m, const In3<S>& x, const In3<S>& 
   joint_velocity(mo.pose, mo.sd, mo.thetad);
   joint_acceleration(mo.pose, mo.sd, mo.sdd, mo.thetad, mo.thetadd);
   plate_motion(mo);
-  return Status::Ok;
+  return finite_or_reset(mo);
 }
 
 }  // namespace carpal

@@ -96,10 +96,10 @@ void generalized_forces(const CarpalModel<S>& m, const CarpalMotion<S>& mo, Vec3
 }
 
 template <class S>
-void virtual_work(const CarpalModel<S>& m, const CarpalMotion<S>& mo, Vec3<S>& tau) noexcept {
+Status virtual_work(const CarpalModel<S>& m, const CarpalMotion<S>& mo, Vec3<S>& tau) noexcept {
   Vec3<S> E_s, E_th;
   generalized_forces(m, mo, E_s, E_th);
-  (void)virtual_work_efforts<S, 3, 3>(mo.pose.J, E_s, E_th, tau);
+  return virtual_work_efforts<S, 3, 3>(mo.pose.J, E_s, E_th, tau);
 }
 
 }  // namespace carpal

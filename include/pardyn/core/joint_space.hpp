@@ -2,9 +2,10 @@
 // Generic joint-space terms of any robot family. A family's traits type provides
 //   Scalar, kDof, Model, Options, JointVector, Configuration,
 //   static Status configure(const Model&, const JointVector& q, Configuration&, const Options&);
-//   static void efforts(const Model&, const Configuration&, const JointVector& qd,
-//                       const JointVector& qdd, const Options&, JointVector& tau);
-// where efforts() is the inverse dynamics at a configured pose: tau = M(q) qdd + h(q, qd).
+//   static Status efforts(const Model&, const Configuration&, const JointVector& qd,
+//                         const JointVector& qdd, const Options&, JointVector& tau);
+// where efforts() is the inverse dynamics at a configured pose: tau = M(q) qdd + h(q, qd),
+// returning why it could not (a family's inner solve refusing an overflowing rate, say).
 // Everything below follows from that: M by unit accelerations, h and the gravity terms
 // by zero accelerations / rates, forward dynamics by a Cholesky solve.
 #include <Eigen/Cholesky>
@@ -31,19 +32,26 @@ Status finite_or_zero(Eigen::MatrixBase<Derived>& out) noexcept {
 template <class Traits>
 using JointMatrix = Eigen::Matrix<typename Traits::Scalar, Traits::kDof, Traits::kDof>;
 
-// M(q) of a configured pose.
+// M(q) of a configured pose from the efforts at rates qd: tau(qd, qdd) = M qdd + h(qd) is
+// affine in qdd, so column j is tau(qd, e_j) - h (kDof + 1 inverse-dynamics calls, h too).
 template <class Traits>
-void mass_matrix(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
-                 const typename Traits::Options& opt, JointMatrix<Traits>& M) noexcept {
+Status mass_matrix_and_bias(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
+                            const typename Traits::JointVector& qd, const typename Traits::Options& opt,
+                            JointMatrix<Traits>& M, typename Traits::JointVector& h) noexcept {
   using V = typename Traits::JointVector;
-  const V zero = V::Zero();
-  V g, col;
-  Traits::efforts(model, cfg, zero, zero, opt, g);
-  for (int j = 0; j < Traits::kDof; ++j) {
-    Traits::efforts(model, cfg, zero, V::Unit(j), opt, col);
-    M.col(j) = col - g;
+  V col;
+  Status st = Traits::efforts(model, cfg, qd, V::Zero(), opt, h);
+  for (int j = 0; j < Traits::kDof && ok(st); ++j) {
+    st = Traits::efforts(model, cfg, qd, V::Unit(j), opt, col);
+    M.col(j) = col - h;
+  }
+  if (!ok(st)) {
+    M.setZero();
+    h.setZero();
+    return st;
   }
   M = (M + M.transpose()).eval() / typename Traits::Scalar(2);  // symmetric by construction; remove rounding
+  return Status::Ok;
 }
 
 template <class Traits>
@@ -57,9 +65,10 @@ template <class Traits>
 Status mass_matrix(const typename Traits::Model& model, const typename Traits::JointVector& q,
                    JointMatrix<Traits>& M, const typename Traits::Options& opt = {}) noexcept {
   typename Traits::Configuration cfg;
-  const Status st = configure_checked<Traits>(model, q, cfg, opt);
+  Status st = configure_checked<Traits>(model, q, cfg, opt);
+  typename Traits::JointVector g;
+  if (ok(st)) st = mass_matrix_and_bias<Traits>(model, cfg, Traits::JointVector::Zero(), opt, M, g);
   if (!ok(st)) { M.setZero(); return st; }
-  mass_matrix<Traits>(model, cfg, opt, M);
   return detail::finite_or_zero(M);
 }
 
@@ -71,8 +80,8 @@ Status bias(const typename Traits::Model& model, const typename Traits::JointVec
   typename Traits::Configuration cfg;
   Status st = configure_checked<Traits>(model, q, cfg, opt);
   if (ok(st) && !detail::all_finite(qd)) st = Status::NonFiniteInput;
+  if (ok(st)) st = Traits::efforts(model, cfg, qd, Traits::JointVector::Zero(), opt, h);
   if (!ok(st)) { h.setZero(); return st; }
-  Traits::efforts(model, cfg, qd, Traits::JointVector::Zero(), opt, h);
   return detail::finite_or_zero(h);
 }
 
@@ -90,8 +99,8 @@ Status inverse_dynamics_joint(const typename Traits::Model& model, const typenam
   typename Traits::Configuration cfg;
   Status st = configure_checked<Traits>(model, q, cfg, opt);
   if (ok(st) && !(detail::all_finite(qd) && detail::all_finite(qdd))) st = Status::NonFiniteInput;
+  if (ok(st)) st = Traits::efforts(model, cfg, qd, qdd, opt, tau);
   if (!ok(st)) { tau.setZero(); return st; }
-  Traits::efforts(model, cfg, qd, qdd, opt, tau);
   return detail::finite_or_zero(tau);
 }
 
@@ -104,11 +113,10 @@ Status forward_dynamics(const typename Traits::Model& model, const typename Trai
   typename Traits::Configuration cfg;
   Status st = configure_checked<Traits>(model, q, cfg, opt);
   if (ok(st) && !(detail::all_finite(qd) && detail::all_finite(tau))) st = Status::NonFiniteInput;
-  if (!ok(st)) { qdd.setZero(); return st; }
   JointMatrix<Traits> M;
-  mass_matrix<Traits>(model, cfg, opt, M);
   V h;
-  Traits::efforts(model, cfg, qd, V::Zero(), opt, h);
+  if (ok(st)) st = mass_matrix_and_bias<Traits>(model, cfg, qd, opt, M, h);
+  if (!ok(st)) { qdd.setZero(); return st; }
   const Eigen::LLT<JointMatrix<Traits>> llt(M);
   if (llt.info() != Eigen::Success) { qdd.setZero(); return Status::Singular; }
   qdd = llt.solve(tau - h);

@@ -57,8 +57,8 @@ struct DeltaTraits {
     return st;
   }
 
-  static void efforts(const Model& m, const Configuration& pose, const JointVector& thetad,
-                      const JointVector& thetadd, const Options& opt, JointVector& tau) noexcept {
+  static Status efforts(const Model& m, const Configuration& pose, const JointVector& thetad,
+                        const JointVector& thetadd, const Options& opt, JointVector& tau) noexcept {
     DeltaMotion<S> mo;
     mo.pose = pose;
     mo.thetad = thetad;
@@ -67,6 +67,7 @@ struct DeltaTraits {
     platform_acceleration(pose, mo.pd, thetad, thetadd, mo.pdd);
     body_motion(m, mo, opt.method != Method::Lagrange);
     delta::efforts(m, mo, opt, tau);
+    return Status::Ok;  // overflow is caught by the generic layer's finite check
   }
 
   // Optional part of the contract, used by the simulator and the generic tests.

@@ -52,6 +52,7 @@ Status inverse_dynamics(const RPS3Model<S>& m, Actuation a, const Vec3<S>& x, co
   Status st = motion_from_platform(m, x, xd, xdd, mo, opt.tol);
   if (ok(st)) st = actuation_status(mo.pose, a);
   if (ok(st)) st = efforts(m, mo, a, opt, tau);
+  if (ok(st) && !pardyn::detail::all_finite(tau)) st = Status::NonFiniteInput;  // finite rates can overflow
   if (!ok(st)) tau.setZero();
   if (power) *power = ok(st) ? actuator_power(mo, a, tau) : Vec3<S>::Zero();
   return st;
@@ -73,8 +74,8 @@ struct RPS3Traits {
     return forward_kinematics(m, A, q, start_pose(m, opt), pose, opt.fk, opt.tol);
   }
 
-  static void efforts(const Model& m, const Configuration& pose, const JointVector& qd, const JointVector& qdd,
-                      const Options& opt, JointVector& tau) noexcept {
+  static Status efforts(const Model& m, const Configuration& pose, const JointVector& qd, const JointVector& qdd,
+                        const Options& opt, JointVector& tau) noexcept {
     RPS3Motion<S> mo;
     mo.pose = pose;
     const Mat3<S>& Jinv = jacobian_inverse(pose, A);
@@ -83,6 +84,7 @@ struct RPS3Traits {
     if (ok(st)) st = platform_motion(m, xd, Vec3<S>(Jinv * (qdd - joint_accelerations(mo, A))), mo);
     if (ok(st)) st = rps3::efforts(m, mo, A, opt, tau);
     if (!ok(st)) tau.setZero();
+    return st;
   }
 
   // Optional part of the contract (simulator energy monitor, generic tests).

@@ -170,6 +170,8 @@ Status inverse_kinematics(const RPS3Model<S>& m, const Vec3<S>& x, RPS3Pose<S>& 
     const S radial = d.dot(m.e(i)), vertical = d.z();  // components in the leg plane (Eq. 9)
     leg.rho = sqrt(radial * radial + vertical * vertical);
     if (!(leg.rho >= tol.min_leg_length) || !(vertical > S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
+    // A huge finite height overflows the leg length: no leg reaches that far.
+    if (!pardyn::detail::is_finite(leg.rho)) { detail::zero_pose(pose); return Status::Unreachable; }
     leg.psi = atan2(-radial, vertical);
     leg.dir = (radial * m.e(i) + Vec3<S>(S(0), S(0), vertical)) / leg.rho;
     leg.tangent = m.k(i).cross(leg.dir);
@@ -282,6 +284,17 @@ bool finite_state(const Vec3<S>& a, const Vec3<S>& b, const Vec3<S>& c) noexcept
 
 // Full motion from a task state (x, xd, xdd): the inverse kinematic problem. Only the
 // constraint matrix must be regular; both schemes' Jacobians are filled when they are.
+// Finite inputs can still overflow (huge rates): a non-finite motion is reported as
+// NonFiniteInput, never returned as Ok (docs/robustness.md). The sum of the rates is
+// non-finite iff one of them is (or it overflows, which is as bad).
+template <class S>
+Status finite_motion(const RPS3Motion<S>& mo) noexcept {
+  const S sum = mo.xd.sum() + mo.xdd.sum() + mo.pd.sum() + mo.pdd.sum() + mo.alphad.sum() + mo.alphadd.sum() +
+                mo.omega.sum() + mo.omegad.sum() + mo.phid.sum() + mo.phidd.sum() + mo.lambdad.sum() +
+                mo.lambdadd.sum() + mo.pose.lambda.sum() + mo.pose.phi.sum();
+  return pardyn::detail::is_finite(sum) ? Status::Ok : Status::NonFiniteInput;  // the caller resets mo
+}
+
 template <class S>
 Status motion_from_platform(const RPS3Model<S>& m, const Vec3<S>& x, const Vec3<S>& xd, const Vec3<S>& xdd,
                             RPS3Motion<S>& mo, const Tolerances<S>& tol = {}) noexcept {
@@ -290,6 +303,7 @@ Status motion_from_platform(const RPS3Model<S>& m, const Vec3<S>& x, const Vec3<
   Status st = inverse_kinematics(m, x, mo.pose, tol);
   if (ok(st)) st = factorize(m, mo.pose, tol);
   if (ok(st)) st = platform_motion(m, xd, xdd, mo);
+  if (ok(st)) st = finite_motion(mo);
   if (!ok(st)) mo = RPS3Motion<S>();
   return st;
 }
@@ -363,6 +377,7 @@ Status motion_from_joints(const RPS3Model<S>& m, Actuation a, const Vec3<S>& q, 
     const Vec3<S> xdd = Jinv * (qdd - joint_accelerations(mo, a));
     st = platform_motion(m, xd, xdd, mo);
   }
+  if (ok(st)) st = finite_motion(mo);
   if (!ok(st)) mo = RPS3Motion<S>();
   return st;
 }

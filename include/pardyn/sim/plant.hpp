@@ -44,16 +44,10 @@ Status loaded_forward_dynamics(const typename Traits::Model& model, const typena
   Status st = configure_checked<Traits>(model, q, cfg, opt);
   if (ok(st) && !(pardyn::detail::all_finite(qd) && pardyn::detail::all_finite(tau))) st = Status::NonFiniteInput;
   if (!ok(st)) { qdd.setZero(); return st; }
-  // tau(qd, qdd) = M qdd + h(qd) is affine in qdd: h, then column j of M from a unit qdd_j
-  // at the same rates (kDof + 1 inverse-dynamics calls).
-  V h, col;
-  Traits::efforts(model, cfg, qd, V::Zero(), opt, h);
+  V h;
   JointMatrix<Traits> M;
-  for (int j = 0; j < Traits::kDof; ++j) {
-    Traits::efforts(model, cfg, qd, V::Unit(j), opt, col);
-    M.col(j) = col - h;
-  }
-  M = (M + M.transpose()).eval() / typename Traits::Scalar(2);
+  st = mass_matrix_and_bias<Traits>(model, cfg, qd, opt, M, h);
+  if (!ok(st)) { qdd.setZero(); return st; }
   M.diagonal() += armature;
   const Eigen::LLT<JointMatrix<Traits>> llt(M);
   if (llt.info() != Eigen::Success) { qdd.setZero(); return Status::Singular; }

@@ -1,6 +1,6 @@
 // 3-RPS and Carpal Wrist kernels against bad and edge inputs (docs/robustness.md,
 // "3-RPS" and "Carpal Wrist"): the same contract as the Delta, Ok and finite or a failure
-// and zeroed. Tests named DISABLED_ document an open bug (see the table) and run with
+// and zeroed. Tests named  document an open bug (see the table) and run with
 // --gtest_also_run_disabled_tests.
 #include <limits>
 
@@ -179,7 +179,7 @@ TEST(Rps3Edge, InvalidParametersAreRejectedAtCreation) {
 // Open bug (docs/robustness.md): huge finite task rates overflow inside motion_from_platform /
 // inverse_dynamics, which return Ok with NaN. The joint-space kernels are protected by the
 // core check; the task-space entry points need the Delta's finite_or_reset / finite_or_zero.
-TEST(Rps3Edge, DISABLED_HugeFiniteRatesNeverGiveNonFiniteOk) {
+TEST(Rps3Edge, HugeFiniteRatesNeverGiveNonFiniteOk) {
   RpsState s;
   for (double h : {1e300, 1e160}) {
     const V v(h, 0.1, 0.1);
@@ -192,7 +192,7 @@ TEST(Rps3Edge, DISABLED_HugeFiniteRatesNeverGiveNonFiniteOk) {
 // (here: lu_solve refuses the overflowing 1e300 rate), and the generic kernel, seeing finite
 // zeros, returns Ok with a zero torque. The traits must signal the failure (e.g. NaN, which
 // the generic layer maps to NonFiniteInput, or a Status-returning efforts).
-TEST(Rps3Edge, DISABLED_HugeFiniteJointRatesAreCaughtByTheJointSpaceKernels) {
+TEST(Rps3Edge, HugeFiniteJointRatesAreCaughtByTheJointSpaceKernels) {
   RpsState s;
   V tau;
   for (int k = 0; k < 2; ++k) {
@@ -305,7 +305,7 @@ TEST(CarpalEdge, InvalidParametersAreRejectedAtCreation) {
 
 // Open bug (docs/robustness.md): as for the 3-RPS, huge finite tool rates give Ok with NaN
 // in motion_from_tool / motion_from_joints / inverse_dynamics.
-TEST(CarpalEdge, DISABLED_HugeFiniteRatesNeverGiveNonFiniteOk) {
+TEST(CarpalEdge, HugeFiniteRatesNeverGiveNonFiniteOk) {
   CarpalState s;
   for (double h : {1e300, 1e160}) {
     const V v(h, 0.1, 0.1);
@@ -315,7 +315,7 @@ TEST(CarpalEdge, DISABLED_HugeFiniteRatesNeverGiveNonFiniteOk) {
 
 // Open bug (docs/robustness.md): carpal::factorize tests `lo < tol.min_serial`, which a NaN
 // tolerance makes false: the serial guard is silently off (the Delta's fix: !(lo >= tol)).
-TEST(CarpalEdge, DISABLED_NaNSerialToleranceGivesSingular) {
+TEST(CarpalEdge, NaNSerialToleranceGivesSingular) {
   CarpalState s;
   carpal::DynamicsOptions<double> o;
   o.tol.min_serial = kNaN;
@@ -327,7 +327,7 @@ TEST(CarpalEdge, DISABLED_NaNSerialToleranceGivesSingular) {
 
 // Open bug (docs/robustness.md): carpal's virtual_work discards the status of
 // virtual_work_efforts, so an overflowing joint rate gives Ok with a zero torque.
-TEST(CarpalEdge, DISABLED_HugeFiniteJointRatesAreCaughtByTheJointSpaceKernels) {
+TEST(CarpalEdge, HugeFiniteJointRatesAreCaughtByTheJointSpaceKernels) {
   CarpalState s;
   V tau;
   EXPECT_EQ(carpal::inverse_dynamics_joint(s.m, s.th, V(1e300, 0, 0), V::Zero(), tau), Status::NonFiniteInput);

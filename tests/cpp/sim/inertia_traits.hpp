@@ -20,9 +20,10 @@ struct InertiaTraits {
   static pardyn::Status configure(const Model&, const JointVector&, Configuration&, const Options&) noexcept {
     return pardyn::Status::Ok;
   }
-  static void efforts(const Model& m, const Configuration&, const JointVector&, const JointVector& qdd, const Options&,
-                      JointVector& tau) noexcept {
+  static pardyn::Status efforts(const Model& m, const Configuration&, const JointVector&, const JointVector& qdd,
+                                const Options&, JointVector& tau) noexcept {
     tau = m.inertia.cwiseProduct(qdd);
+    return pardyn::Status::Ok;
   }
 };
 
