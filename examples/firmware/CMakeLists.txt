@@ -42,10 +42,9 @@ endif()
 set(PARDYN_FW_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/ld/${PARDYN_FW_BOARD}.ld)
 
 # The other families' kernels join when their headers are there (PARDYN_FW_RPS3 /
-# PARDYN_FW_CARPAL=OFF leave one out). The 3-RPS is off by default: its kernels link
-# malloc (docs/embedded.md, "Families"), which the no-heap guard rejects; measuring it
-# takes -DPARDYN_FW_RPS3=ON -DPARDYN_FW_ALLOW_HEAP=ON (the guard off: never for a product).
-set(_fw_default_rps3 OFF)
+# PARDYN_FW_CARPAL=OFF leave one out). Every family links under the no-heap guard since
+# core's lu_solve no longer instantiates Eigen's blocked solver (docs/embedded.md).
+set(_fw_default_rps3 ON)
 set(_fw_default_carpal ON)
 option(PARDYN_FW_ALLOW_HEAP "Switch the no-heap link guard off (measurement only)" OFF)
 set(_fw_families "")
