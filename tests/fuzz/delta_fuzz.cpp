@@ -49,7 +49,11 @@ void check_velocity_closure(const DeltaMotion<S>& mo) {
     // Gradual underflow: each operation on denormals may lose up to denorm_min absolutely.
     const double floor = 1e3 * double(std::numeric_limits<S>::denorm_min()) * (1 + n.norm()) *
                          (1 + mo.pose.rods_inv.template cast<double>().norm());
-    PARDYN_FUZZ_CHECK(res <= 10 * tolerance<S>() * size + floor, "velocity closure");
+    // Platform rates from joint rates solve N^T pd = d thetad through N^-1: near a parallel
+    // singularity the residual grows like 1 / measure (the fuzzer may set the threshold to
+    // almost zero; a float pose at measure 2e-10 has no correct digit left).
+    const double conditioning = 1.0 / std::max(double(mo.pose.parallel_measure), 1e-300);
+    PARDYN_FUZZ_CHECK(res <= 10 * tolerance<S>() * size * conditioning + floor, "velocity closure");
   }
 }
 

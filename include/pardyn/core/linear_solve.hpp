@@ -32,6 +32,11 @@ PARDYN_INLINE Status inverse3(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>
     return Status::Singular;
   }
   inv = cof.transpose() * (S(1) / det);  // rows of the inverse are the cofactor columns / det
+  // A tiny determinant of tiny columns passes the scale-free test but 1/det overflows.
+  if (!all_finite(inv)) {
+    inv.setZero();
+    return Status::Singular;
+  }
   return Status::Ok;
 }
 

@@ -144,6 +144,10 @@ PARDYN_INLINE Status solve_legs(const DeltaModel<S>& m, const In3<S>& p, DeltaPo
     leg.rod = Vec3<S>(ra * ex - b * ey, ra * ey + b * ex, c + q.L * st);
     leg.lever = -q.L * (a * st + c * ct);
   }
+  // Finite but huge inputs can overflow inside the closed form (K^2, a K): never Ok then.
+  const S sum = pose.legs[0].rod.sum() + pose.legs[1].rod.sum() + pose.legs[2].rod.sum() + pose.legs[0].lever +
+                pose.legs[1].lever + pose.legs[2].lever + (with_angles ? pose.theta.sum() : S(0));
+  if (!pardyn::detail::is_finite(sum)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
   pose.p = p;
   return Status::Ok;
 }
