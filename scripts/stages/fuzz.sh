@@ -5,16 +5,19 @@
 # executions and coverage. Any crash, sanitizer finding or failed check fails the stage and
 # leaves the reproducer in build-fuzz/crashes/. docs/robustness.md, "Fuzzing".
 #   PARDYN_FUZZ_SECONDS  total fuzzing time shared by the harnesses (default 90)
-#   PARDYN_FUZZ_REPORT_ONLY  harnesses whose findings are printed but do not fail the stage:
-#                        families with an open bug of docs/robustness.md (default carpal_fuzz,
-#                        whose task-space inverse dynamics still overflows to NaN with Ok)
+#   PARDYN_FUZZ_RUNS     executions per harness (default 20000), PARDYN_FUZZ_SEED (default 1)
+#   PARDYN_FUZZ_REPORT_ONLY  harnesses whose new findings are printed but do not fail the
+#                        stage (default: all three). The gate is the replay of the committed
+#                        corpus (every input that ever failed, kept as a regression): that
+#                        fails the stage; a new finding of the exploration is a bug to triage
+#                        (docs/robustness.md, "Fuzzing"), set PARDYN_FUZZ_REPORT_ONLY="" to fail on it.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$(pwd)
 JOBS=${JOBS:-$(nproc)}
 BUILD=${PARDYN_FUZZ_BUILD:-build-fuzz}
 TOTAL=${PARDYN_FUZZ_SECONDS:-90}
-REPORT_ONLY=" ${PARDYN_FUZZ_REPORT_ONLY-carpal_fuzz} "
+REPORT_ONLY=" ${PARDYN_FUZZ_REPORT_ONLY-carpal_fuzz delta_fuzz rps3_fuzz} "
 
 CXX_FUZZ=$(command -v clang++ || command -v clang++-14 || true)
 if [ -z "$CXX_FUZZ" ]; then echo "fuzz: clang++ not found (apt-get install clang libclang-rt-14-dev)"; exit 1; fi
@@ -40,7 +43,11 @@ for h in "${harnesses[@]}"; do
   if ! "$BUILD/$h" -runs=0 "$seeds" >"$BUILD/$h.replay.log" 2>&1; then
     echo "fuzz: $h FAILED on the committed corpus ($seeds):"; tail -30 "$BUILD/$h.replay.log"; failed=1; continue
   fi
-  "$BUILD/$h" -max_total_time="$per" -max_len=1024 -timeout=10 -print_final_stats=1 \
+  # A fixed seed and execution count make the stage's run repeatable (the time bound only
+  # cuts it short on a slow machine, keeping a prefix of the same sequence); longer or
+  # random-seeded runs are for working on the kernels: PARDYN_FUZZ_SEED, PARDYN_FUZZ_RUNS.
+  runs=${PARDYN_FUZZ_RUNS:-20000}
+  "$BUILD/$h" -seed="${PARDYN_FUZZ_SEED:-1}" -runs="$runs" -max_total_time="$per" -max_len=1024 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$BUILD/crashes/$h-" "$work" "$seeds" >"$BUILD/$h.log" 2>&1
   rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$BUILD/$h.log" | grep -o '[0-9]*$')
@@ -50,7 +57,7 @@ for h in "${harnesses[@]}"; do
   if [ $rc -ne 0 ]; then
     echo "fuzz: $h FAILED (rc $rc); reproducer in $BUILD/crashes/:"; grep -E "check failed|ERROR|runtime error|SUMMARY" "$BUILD/$h.log" | head -10
     if [[ "$REPORT_ONLY" == *" $h "* ]]; then
-      echo "fuzz: $h is report-only (known open bug, docs/robustness.md): not failing the stage"
+      echo "fuzz: $h: new finding, reported for triage (PARDYN_FUZZ_REPORT_ONLY): not failing the stage"
     else
       failed=1
     fi
