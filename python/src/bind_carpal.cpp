@@ -22,9 +22,8 @@ namespace cw = pardyn::carpal;
 
 template <class S> using V3 = pardyn::Vec3<S>;
 template <class S> using M3 = pardyn::Mat3<S>;
-template <class S> V3<S> vec(const S* x) { return V3<S>(x[0], x[1], x[2]); }
-template <class S> void put(S* x, const V3<S>& v) { Eigen::Map<V3<S>> dst(x); dst = v; }
-template <class S> void put(S* x, const M3<S>& M) { Eigen::Map<Eigen::Matrix<S, 3, 3, Eigen::RowMajor>> dst(x); dst = M; }
+using pardyn_py::put;
+using pardyn_py::vec;
 
 struct PyCarpal {
   cw::CarpalModel<double> md;

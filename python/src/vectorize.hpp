@@ -19,9 +19,18 @@
 #include <string>
 #include <vector>
 
+#include "pardyn/core/math.hpp"
 #include "pardyn/core/status.hpp"
 
 namespace pardyn_py {
+
+// One state in and out of the row buffers of vectorize (row-major 3 and 3x3 blocks).
+template <class S> pardyn::Vec3<S> vec(const S* x) { return pardyn::Vec3<S>(x[0], x[1], x[2]); }
+template <class S> void put(S* x, const pardyn::Vec3<S>& v) { Eigen::Map<pardyn::Vec3<S>> dst(x); dst = v; }
+template <class S> void put(S* x, const pardyn::Mat3<S>& M) {
+  Eigen::Map<Eigen::Matrix<S, 3, 3, Eigen::RowMajor>> dst(x);
+  dst = M;
+}
 namespace py = pybind11;
 
 template <class S>
