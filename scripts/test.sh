@@ -6,29 +6,40 @@ cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 JOBS=${JOBS:-$(nproc)}
 failed=0
+# Each step's wall time, printed as it ends and summed up before the test runners' summaries.
+timings=""
+t0=$SECONDS
+lap() { local now=$SECONDS; timings+="$(printf '%-28s %5d s' "$1" $((now - t0)))"$'\n'; t0=$now; }
 
 bash scripts/install_deps.sh all || exit 1
+lap "install dependencies"
 
 echo "== C++: configure and build (build/)"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DPARDYN_BUILD_TESTS=ON -DPARDYN_BUILD_BENCHMARKS=ON -DPARDYN_BUILD_EXAMPLES=ON >/dev/null || exit 1
 cmake --build build -j "$JOBS" || exit 1
+lap "C++ build (build/)"
 
 # Extra stages (sanitizers, firmware, fuzzing) register themselves in scripts/stages/.
 for stage in scripts/stages/*.sh; do
   [ -f "$stage" ] || continue
   echo "== stage: $stage"
   bash "$stage" || failed=1
+  lap "stage $(basename "$stage" .sh)"
 done
 
 echo "== Python: pip install . and pytest"
 python3 -m pip install -q --disable-pip-version-check --no-build-isolation . || failed=1
+lap "pip install ."
 
 echo "== ctest (build/)"
 (cd build && ctest --output-on-failure -j "$JOBS") || failed=1
+lap "ctest"
 
 echo "== pytest"
-(cd "$ROOT/tests/python" && python3 -m pytest -q -p no:cacheprovider .)
+echo "== wall time per step (before pytest)"
+printf '%s' "$timings"
+(cd "$ROOT/tests/python" && python3 -m pytest -q -p no:cacheprovider --durations=5 .)
 rc=$?
 [ $rc -ne 0 ] && failed=1
 exit $failed

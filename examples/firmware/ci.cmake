@@ -32,7 +32,10 @@ if(STEP STREQUAL "build")
 elseif(STEP STREQUAL "fail")
   execute_process(COMMAND ${CMAKE_COMMAND} --build ${BIN} --target ${TARGET}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  string(FIND "${out}${err}" "${EXPECT}" at)
+  # CMake wraps long messages at a width that depends on the paths in them: match the
+  # expected text with every run of whitespace folded to one space.
+  string(REGEX REPLACE "[ \t\r\n]+" " " flat "${out}${err}")
+  string(FIND "${flat}" "${EXPECT}" at)
   if(rc EQUAL 0 OR at EQUAL -1)
     message(FATAL_ERROR "${TARGET}: expected the build to fail with \"${EXPECT}\" (exit ${rc}):\n${out}${err}")
   endif()

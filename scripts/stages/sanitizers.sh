@@ -10,9 +10,14 @@ cd "$(dirname "$0")/../.."
 JOBS=${JOBS:-$(nproc)}
 BUILD=${PARDYN_ASAN_BUILD:-build-asan}
 
-echo "-- sanitizers: configure $BUILD (ASan + UBSan, -O0 -g1, assertions on)"
+# Every host test folder; the firmware folder is left out: its programs are cross-compiled
+# for Cortex-M and run under QEMU (no host sanitizer applies), and the main build runs them.
+dirs=$(for d in tests/cpp/*/; do d=${d%/}; d=${d##*/}; [ "$d" = firmware ] || printf '%s;' "$d"; done)
+dirs=${dirs%;}
+
+echo "-- sanitizers: configure $BUILD (ASan + UBSan, -O0 -g1, assertions on; folders: $dirs)"
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" \
-  -DPARDYN_SANITIZE=ON -DPARDYN_BUILD_TESTS=ON -DPARDYN_BUILD_BENCHMARKS=OFF -DPARDYN_BUILD_EXAMPLES=OFF \
+  -DPARDYN_TEST_DIRS="$dirs" -DPARDYN_SANITIZE=ON -DPARDYN_BUILD_TESTS=ON -DPARDYN_BUILD_BENCHMARKS=OFF -DPARDYN_BUILD_EXAMPLES=OFF \
   >/dev/null || { echo "sanitizers: configure failed"; exit 1; }
 cmake --build "$BUILD" -j "$JOBS" || { echo "sanitizers: build failed"; exit 1; }
 
