@@ -26,7 +26,16 @@ def _rps3_to_mjcf(self, actuation="revolute", **options):
     return to_mjcf_rps3(self, actuation=actuation, **options)
 
 
+def _carpal_to_mjcf(self, **options):
+    """MJCF of this Carpal Wrist, the distal plate's loops closed by equality constraints;
+    options as pardyn.engines.mjcf_carpal.to_mjcf_carpal (timestep, integrator, solref, solimp,
+    tiny_inertia, theta0, closure, torquescale)."""
+    from .engines.mjcf_carpal import to_mjcf_carpal
+    return to_mjcf_carpal(self, **options)
+
+
 Delta.to_mjcf = _delta_to_mjcf  # docs/engines.md
 RPS3.to_mjcf = _rps3_to_mjcf
+CarpalWrist.to_mjcf = _carpal_to_mjcf
 
 __all__ = ["__version__", "Delta", "CarpalWrist", "RPS3", "sim", "trajectories"]
