@@ -8,8 +8,8 @@ the leg's normal, a roll about the distal leg's axis) and the distal revolute (a
 leg's local y = Q u_i). On the mirror-symmetric assembly (docs/carpal.md) the node rotation is
 B_i^T Q B_i diag(-1, 1, 1) (Q the midplane reflection) and the distal revolute's angle is theta_i
 again (docs/engines.md, "Carpal Wrist"). This order is singular only where |sin(node_tilt)| = 1,
-which the workspace keeps away from (|sin| <= 0.99 over every reachable pose with both
-singularity measures above 0.05); the symmetric order Rx Ry Rx would lock where a base leg
+which the workspace keeps away from (|sin| <= 0.99 over 18,600 random reachable poses of the
+prototype with both singularity measures above 0.05); the symmetric order Rx Ry Rx would lock where a base leg
 lies in the midplane, which large tilts approach.
 """
 from __future__ import annotations
