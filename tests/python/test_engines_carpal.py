@@ -18,6 +18,7 @@ import pardyn
 pin = pytest.importorskip("pinocchio")
 
 from pardyn.engines.pinocchio_carpal import ACTUATED, NQ, PinocchioCarpal, tree_configuration  # noqa: E402
+from pardyn.engines.tree_carpal import locked_plate_jacobian  # noqa: E402
 
 TOL = 1e-9
 
@@ -321,3 +322,11 @@ def test_locked_actuator_singularity_inside_pardyn_regular_workspace():
           f"{np.linalg.norm(Jc @ v):.2g}, plate twist {plate_motion:.2g} (per unit passive rate)")
     assert locked[k] < 1e-3 and min(wrist.singularity_measures(th[k])) > 0.2
     assert np.linalg.norm(Jc @ v) < 1e-3 * np.linalg.norm(Jc, 2) and plate_motion > 0.05
+    # Independently of the tree: the plate's six constraints with the actuators locked (each distal
+    # leg's length from its node and its revolute axis perpendicular to it) lose rank on the same states.
+    plate = np.array([np.linalg.svd(locked_plate_jacobian(wrist, row), compute_uv=False) for row in th])
+    plate = plate[:, -1] / plate[:, 0]
+    corr = float(np.corrcoef(np.log(plate), np.log(locked))[0, 1])
+    print(f"[engines] Carpal full: locked-plate constraint measure {plate[k]:.2g} there; log-correlation with the "
+          f"tree's measure over 300 states {corr:.3f}")
+    assert plate[k] < 1e-3 and corr > 0.95

@@ -136,3 +136,24 @@ def tree_configuration(wrist, theta) -> np.ndarray:
 def home_angles(plunge_fraction: float = 0.6) -> np.ndarray:
     """Joint angles of the home pose (beta = 0, p_d = plunge_fraction l): theta_i = pi - asin(p_d / l)."""
     return np.full(3, math.pi - math.asin(plunge_fraction))
+
+
+def locked_plate_jacobian(wrist, theta) -> np.ndarray:
+    """(6, 6) rates of the constraints that hold the distal plate once the actuators are locked.
+
+    Locked actuators fix the nodes m_i; each distal leg then constrains the plate twist
+    (v at c_D, omega) twice: |d_i - m_i| = l and (d_i - m_i) . a_i = 0 (a_i = Q u_i, the distal
+    revolute axis). Rows scaled by 1/l. Singular where the plate can move with the actuators
+    locked (docs/engines.md, "A locked-actuator singularity"); built from the mirror geometry
+    alone, independent of the spanning tree."""
+    s = carpal_spec(wrist)
+    N, h, m = midplane(s, np.asarray(theta, float))
+    Q = np.eye(3) - 2.0 * np.outer(N, N)
+    c = 2.0 * h * N
+    rows = []
+    for i in range(3):
+        d = Q @ (s.b * s.e(i)) + 2.0 * h * N
+        a, r, w = Q @ s.u(i), d - c, (d - m[i]) / s.l
+        rows.append(np.r_[w, np.cross(r, w) / s.l])
+        rows.append(np.r_[a, (np.cross(r, a) + s.l * np.cross(a, w)) / s.l])
+    return np.array(rows)
