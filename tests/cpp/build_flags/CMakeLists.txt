@@ -4,7 +4,9 @@ foreach(std 17 20)
   add_executable(${name} kernels_under_strict_flags.cpp)
   target_link_libraries(${name} PRIVATE pardyn::pardyn)
   set_target_properties(${name} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-  target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror -Wshadow
+  # -O0: a check of the language flags, kept cheap to compile; the optimised build of the
+  # same headers under the same flags is the firmware build (-O2, tests/cpp/firmware).
+  target_compile_options(${name} PRIVATE -O0 -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror -Wshadow
                                          -Wconversion -Wno-sign-conversion)
   add_test(NAME ${name} COMMAND ${name})
 endforeach()

@@ -8,7 +8,9 @@ foreach(std 17 20)
   add_executable(${name} carpal_strict_flags.cpp)
   target_link_libraries(${name} PRIVATE pardyn::pardyn)
   set_target_properties(${name} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-  target_compile_options(${name} PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror -Wshadow
+  # -O0: a flags check (the dual-number Lagrangian takes minutes to optimise); the optimised
+  # build under the same flags is the firmware's (tests/cpp/firmware).
+  target_compile_options(${name} PRIVATE -O0 -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror -Wshadow
                                          -Wconversion -Wno-sign-conversion)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "cpp")
