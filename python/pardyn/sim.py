@@ -114,8 +114,15 @@ def circle(radius, centre=(0.0, 0.0, -0.2944106), period=5.0, phase=-1.3 * math.
     """The platform path of the RUU paper's Eq. 25: a horizontal circle, one turn per
     `period` seconds, angle 2 pi t / period + phase. Returns path(t) -> (p, pd, pdd), each
     of shape (len(t), 3)."""
-    c = np.asarray(centre, dtype=float)
+    radius = _number("circle radius", radius, 0.0)
+    period = _number("circle period", period)
+    phase = _number("circle phase", phase)
+    if not period > 0:
+        raise ValueError(f"circle: period must be > 0, got {period!r}")
+    c = _point("circle centre", centre)
     w = 2.0 * math.pi / period
+    if not (radius * w * w < math.inf and np.all(np.abs(c) + radius < math.inf)):
+        raise ValueError(f"circle: radius {radius!r} with period {period!r} overflows the path's acceleration")
 
     def path(t):
         t = np.asarray(t, dtype=float)
@@ -131,7 +138,7 @@ def circle(radius, centre=(0.0, 0.0, -0.2944106), period=5.0, phase=-1.3 * math.
 
 def hold(value):
     """A constant reference (platform point or joint vector) as path(t) -> (x, 0, 0)."""
-    v = np.asarray(value, dtype=float)
+    v = _point("hold value", value)
 
     def path(t):
         n = len(np.atleast_1d(t))
@@ -147,21 +154,107 @@ def ruu_delta(payload=0.0):
     (platform centre to the forearm joints = the platform triangle's circumradius s_P/sqrt(3)),
     its Table 2 masses (upper leg 0.38278 kg, two lower legs of 0.33927 kg per forearm,
     platform 0.75751 kg) and leg azimuths -90, 30, 150 degrees."""
+    payload = _number("ruu_delta payload", payload, 0.0)
     return Delta(R=0.46072 * math.sqrt(3.0) / 6.0, r=0.1645 / math.sqrt(3.0), L=0.292, l=0.372,
                  m1=0.38278, m2=2 * 0.33927, mP=0.75751 + payload,
                  gamma=np.radians([-90.0, 30.0, 150.0]))
 
 
+def _number(name, value, minimum=None, integer=False, allow_inf=False):
+    """value as a float (an int if integer): a real number, finite (or +inf where
+    allowed), >= minimum; TypeError/ValueError naming `name` otherwise."""
+    kinds = (int, np.integer) if integer else (int, float, np.integer, np.floating)
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, kinds):
+        raise TypeError(f"simulate: {name} must be {'an integer' if integer else 'a number'}, got {value!r}")
+    try:
+        v = int(value) if integer else float(value)
+    except OverflowError:  # an int beyond the float range
+        raise ValueError(f"simulate: {name} is out of range, got {value!r}") from None
+    if not integer and (math.isnan(v) or (math.isinf(v) and not (allow_inf and v > 0))):
+        raise ValueError(f"simulate: {name} must be finite, got {value!r}")
+    if minimum is not None and not v >= minimum:
+        raise ValueError(f"simulate: {name} must be >= {minimum}, got {value!r}")
+    return v
+
+
+def _point(name, value):
+    """Three finite numbers (a platform point or joint vector) as a float array."""
+    try:
+        v = np.asarray(value)
+        real = v.dtype.kind in "fiub"
+    except Exception:  # ragged or otherwise not array-like
+        real = False
+    if not real:
+        raise TypeError(f"simulate: {name} must be three numbers, got {value!r}")
+    v = v.astype(float)
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise ValueError(f"simulate: {name} must be three finite numbers, got {value!r}")
+    return v
+
+
+def _motor(motors):
+    """The DCMotor's fields as numbers (their ranges are the C++ DCMotorSet's to check)."""
+    if not isinstance(motors, DCMotor):
+        raise TypeError(f"simulate: motors must be a pardyn.sim.DCMotor or None, got {motors!r}")
+    return {k: _number(f"DCMotor.{k}", v) for k, v in asdict(motors).items()}
+
+
+def _payload(name, value):
+    return None if value is None else _number(name, value, 0.0)
+
+
 def _gains(controller):
     if isinstance(controller, PID):
         d = asdict(controller)
-        kind = "feedforward_pid" if d.pop("feedforward") else "pid"
-        payload = d.pop("controller_payload")
-        return kind, d, payload
+        feedforward = d.pop("feedforward")
+        if not isinstance(feedforward, (bool, np.bool_)):
+            raise TypeError(f"simulate: PID.feedforward must be True or False, got {feedforward!r}")
+        payload = _payload("PID.controller_payload", d.pop("controller_payload"))
+        if not isinstance(d["anti_windup"], str):
+            raise TypeError(f"simulate: PID.anti_windup must be \"clamping\" or \"back_calculation\", "
+                            f"got {d['anti_windup']!r}")
+        for k in ("kp", "ki", "kd", "n", "u_max", "kaw"):
+            d[k] = _number(f"PID.{k}", d[k], allow_inf=k == "u_max")
+        return ("feedforward_pid" if feedforward else "pid"), d, payload
     if isinstance(controller, ComputedTorque):
-        return "computed_torque", dict(kp=controller.wn ** 2, kd=2.0 * controller.zeta * controller.wn,
-                                       ki=controller.ki), controller.controller_payload
-    raise TypeError("controller must be a pardyn.sim.PID or pardyn.sim.ComputedTorque")
+        wn = _number("ComputedTorque.wn", controller.wn, 0.0)
+        zeta = _number("ComputedTorque.zeta", controller.zeta, 0.0)
+        ki = _number("ComputedTorque.ki", controller.ki, 0.0)
+        payload = _payload("ComputedTorque.controller_payload", controller.controller_payload)
+        if not wn * wn < math.inf:
+            raise ValueError(f"simulate: ComputedTorque.wn = {wn!r} overflows kp = wn^2")
+        return "computed_torque", dict(kp=wn * wn, kd=2.0 * zeta * wn, ki=ki), payload
+    raise TypeError("simulate: controller must be a pardyn.sim.PID or pardyn.sim.ComputedTorque")
+
+
+def _reference(path, t_ref):
+    """The sampled reference path(t) -> (x, xd, xdd), each (len(t), 3), finite."""
+    out = path(t_ref)
+    if not (isinstance(out, (tuple, list)) and len(out) == 3):
+        raise ValueError("simulate: the reference path must return (x, xd, xdd)")
+    arrays = []
+    for name, a in zip(("x", "xd", "xdd"), out):
+        try:
+            a = np.asarray(a)
+            ok = a.dtype.kind in "fiub"
+        except Exception:  # ragged or otherwise not array-like
+            ok = False
+        if not ok:
+            raise TypeError(f"simulate: the reference path's {name} must be an array of real numbers")
+        a = np.ascontiguousarray(a, dtype=float)
+        if a.shape != (len(t_ref), 3):
+            raise ValueError(f"simulate: the reference path's {name} must have shape ({len(t_ref)}, 3), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"simulate: the reference path's {name} is not finite at sample "
+                             f"{int(np.argmin(np.all(np.isfinite(a), axis=1)))}")
+        arrays.append(a)
+    return arrays
+
+
+# Bounds of one run: integration steps, and samples of the reference (allocated up front; the
+# C++ side bounds the recorded samples the same way), so that a mistyped duration fails clearly.
+_MAX_STEPS = 1e9
+_MAX_SAMPLES = 10_000_000
 
 
 def simulate(robot, duration, *, platform: Optional[Callable] = None, joint: Optional[Callable] = None,
@@ -178,25 +271,51 @@ def simulate(robot, duration, *, platform: Optional[Callable] = None, joint: Opt
     integrator: "rk4" or "semi_implicit_euler". Start: at rest at joint angles q0, or at the
     platform point `start`, or (default) at the reference's first sample; with preload the
     motors carry the holding current and the PID integral the holding command."""
+    if not isinstance(robot, Delta):
+        raise TypeError(f"simulate: robot must be a pardyn.Delta, got {type(robot).__name__}")
     if (platform is None) == (joint is None):
         raise ValueError("simulate: give exactly one of platform= or joint=")
+    path = platform if platform is not None else joint
+    if not callable(path):
+        raise TypeError("simulate: platform= / joint= must be a function path(t) -> (x, xd, xdd)")
+    motor_fields = None if motors is None else _motor(motors)
     if controller is None:
-        controller = PID.paper(gear=motors.gear if motors is not None else 1.0)
+        controller = PID.paper(gear=motor_fields["gear"] if motors is not None else 1.0)
     kind, gains, controller_payload = _gains(controller)
+    duration = _number("duration", duration, 0.0)
+    dt = _number("dt", dt)
+    if not dt > 0:
+        raise ValueError(f"simulate: dt must be > 0, got {dt!r}")
+    control_every = _number("control_every", control_every, 1, integer=True)
+    record_every = _number("record_every", record_every, 1, integer=True)
+    payload = _number("payload", payload, 0.0)
+    if not duration / dt <= _MAX_STEPS:
+        raise ValueError(f"simulate: duration / dt = {duration / dt:.3g} steps exceeds {_MAX_STEPS:.0e}")
+    if not isinstance(preload, (bool, np.bool_)):
+        raise TypeError(f"simulate: preload must be True or False, got {preload!r}")
+    if not isinstance(integrator, str):
+        raise TypeError(f"simulate: integrator must be \"rk4\" or \"semi_implicit_euler\", got {integrator!r}")
     steps = int(round(duration / dt))
+    if steps // control_every + 1 > _MAX_SAMPLES:
+        raise ValueError(f"simulate: the reference would have {steps // control_every + 1} samples (duration / "
+                         f"(dt * control_every)), more than {_MAX_SAMPLES}; raise control_every or shorten the run")
     ref_dt = dt * control_every
     t_ref = np.arange(steps // control_every + 1) * ref_dt
-    x, xd, xdd = (platform or joint)(t_ref)
+    x, xd, xdd = _reference(path, t_ref)
     if start is not None:
-        q0 = robot.inverse_kinematics(np.asarray(start, dtype=float))
+        start = _point("start", start)
+        try:
+            q0 = robot.inverse_kinematics(start)
+        except ValueError as e:
+            raise ValueError(f"simulate: start {start!r}: {e}") from None
+    if q0 is not None:
+        q0 = _point("q0", q0)
     out = _core.simulate_delta(
-        robot=robot.to_dict(), payload=float(payload), model=model,
-        motors=None if motors is None else asdict(motors), tau_max=tau_max, joint_damping=joint_damping,
+        robot=robot.to_dict(), payload=payload, model=model,
+        motors=motor_fields, tau_max=tau_max, joint_damping=joint_damping,
         controller=kind, gains=gains, controller_payload=controller_payload,
         reference="platform" if platform is not None else "joint",
-        r0=np.ascontiguousarray(x, dtype=float), r1=np.ascontiguousarray(xd, dtype=float),
-        r2=np.ascontiguousarray(xdd, dtype=float), ref_dt=ref_dt,
-        q0=None if q0 is None else np.asarray(q0, dtype=float), preload=bool(preload), dt=float(dt), steps=steps,
-        control_every=int(control_every), record_every=int(record_every), integrator=integrator)
+        r0=x, r1=xd, r2=xdd, ref_dt=ref_dt, q0=q0, preload=bool(preload), dt=dt, steps=steps,
+        control_every=control_every, record_every=record_every, integrator=integrator)
     out.pop("tau_gravity_start", None)
     return Result(**out)

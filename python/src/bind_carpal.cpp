@@ -28,10 +28,41 @@ using pardyn_py::vec;
 struct PyCarpal {
   cw::CarpalModel<double> md;
   cw::CarpalModel<float> mf;
+  pardyn_py::FloatTwin twin;  // why mf is not this robot (empty: it is)
   template <class S> const cw::CarpalModel<S>& model() const;
 };
 template <> const cw::CarpalModel<double>& PyCarpal::model<double>() const { return md; }
-template <> const cw::CarpalModel<float>& PyCarpal::model<float>() const { return mf; }
+template <> const cw::CarpalModel<float>& PyCarpal::model<float>() const {
+  twin.check("CarpalWrist");
+  return mf;
+}
+
+// The float32 twin. CarpalModel::cast<float>() has no Status form and silently returns the
+// default robot when a parameter overflows or underflows in float: the parameters are
+// converted here (an overflow is named, not converted) and create()'s status is kept.
+cw::LegInertia<float> leg_to_float(const char* name, const cw::LegInertia<double>& a, std::string& why) {
+  cw::LegInertia<float> o;
+  o.mass = pardyn_py::to_float(name, a.mass, why);
+  o.com = pardyn_py::to_float(name, a.com, why);
+  o.inertia = pardyn_py::to_float(name, a.inertia, why);
+  return o;
+}
+void make_twin(PyCarpal& c) {
+  const auto& p = c.md.params();
+  std::string why;
+  using pardyn_py::to_float;
+  cw::CarpalParams<float> q;
+  q.l = to_float("l", p.l, why); q.b = to_float("b", p.b, why); q.psi = to_float("psi", p.psi, why);
+  q.tool_mass = to_float("tool_mass", p.tool_mass, why);
+  q.tool_inertia = to_float("tool_inertia", p.tool_inertia, why);
+  q.tool_com = to_float("tool_com", p.tool_com, why);
+  q.base_leg = leg_to_float("base_leg", p.base_leg, why);
+  q.distal_leg = leg_to_float("distal_leg", p.distal_leg, why);
+  q.node_mass = to_float("node_mass", p.node_mass, why);
+  q.rotor_inertia = to_float("rotor_inertia", p.rotor_inertia, why);
+  q.gravity = to_float("gravity", p.gravity, why);
+  c.twin.problem = pardyn_py::twin_problem(why, why.empty() ? cw::CarpalModel<float>::create(q, c.mf) : Status::NonFiniteInput);
+}
 
 [[noreturn]] void bad_param(const std::string& name, const std::string& why) {
   throw py::value_error("CarpalWrist: " + name + " " + why);
@@ -41,7 +72,12 @@ double number(const char* name, const py::handle& o) {
   if (o.is_none() || py::isinstance<py::bool_>(o) ||
       !(py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o) || py::hasattr(o, "__float__")))
     bad_param(name, "must be a number, got " + py::repr(o).cast<std::string>());
-  const double v = o.cast<double>();
+  double v = 0;
+  try {
+    v = o.cast<double>();
+  } catch (const std::exception&) {  // an array of two numbers has __float__; 2**2000 overflows
+    bad_param(name, "must be one number, got " + py::repr(o).cast<std::string>());
+  }
   if (!std::isfinite(v)) bad_param(name, "must be finite");
   return v;
 }
@@ -120,7 +156,7 @@ PyCarpal make_carpal(py::object l, py::object b, py::object tool_mass, py::objec
     throw py::value_error(std::string("CarpalWrist: invalid parameters (") + pardyn::to_string(st) +
                           "): inertias must be physical (tool_inertia symmetric, positive semidefinite, triangle "
                           "inequality) and the leg azimuths psi distinct");
-  c.mf = c.md.cast<float>();
+  make_twin(c);
   return c;
 }
 
@@ -450,7 +486,7 @@ Tool-space coordinates x = (alpha, beta, p_d) (Eqs. 5.3-5.4). Every method takes
         "base_leg_mass"_a = py::float_(0.0), "base_leg_com"_a = py::none(), "base_leg_inertia"_a = py::none(),
         "distal_leg_mass"_a = py::float_(0.0), "distal_leg_com"_a = py::none(), "distal_leg_inertia"_a = py::none(),
         "node_mass"_a = py::float_(0.0), "rotor_inertia"_a = py::float_(0.0));
-  c.def_static("canfield1997", [] { return PyCarpal{cw::CarpalModel<double>(), cw::CarpalModel<float>()}; },
+  c.def_static("canfield1997", [] { return PyCarpal{cw::CarpalModel<double>(), cw::CarpalModel<float>(), {}}; },
                "The source's prototype (Canfield 1997, Table 5.1), tool-mass model.");
 
 #define PARDYN_PROP(name, doc) c.def_property_readonly(#name, [](const PyCarpal& w) { return w.md.params().name; }, doc)

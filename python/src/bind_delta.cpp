@@ -28,10 +28,28 @@ using pardyn_py::vec;
 struct PyDelta {
   dl::DeltaModel<double> md;
   dl::DeltaModel<float> mf;
+  pardyn_py::FloatTwin twin;  // why mf is not this robot (empty: it is)
   template <class S> const dl::DeltaModel<S>& model() const;
 };
 template <> const dl::DeltaModel<double>& PyDelta::model<double>() const { return md; }
-template <> const dl::DeltaModel<float>& PyDelta::model<float>() const { return mf; }
+template <> const dl::DeltaModel<float>& PyDelta::model<float>() const {
+  twin.check("Delta");
+  return mf;
+}
+
+// The float32 twin through the Status overload of cast (docs/robustness.md, Python): a
+// parameter that overflows float is named (and not converted), one that underflows into an
+// invalid robot is reported by cast's status; either way float32 calls then raise.
+void make_twin(PyDelta& d) {
+  const auto& p = d.md.params();
+  std::string why;
+  using pardyn_py::to_float;
+  to_float("R", p.R, why); to_float("r", p.r, why); to_float("L", p.L, why); to_float("l", p.l, why);
+  to_float("m1", p.m1, why); to_float("m2", p.m2, why); to_float("mP", p.mP, why); to_float("c1", p.c1, why);
+  to_float("I1", p.I1, why); to_float("Im", p.Im, why); to_float("mE", p.mE, why); to_float("w", p.w, why);
+  to_float("g", p.g0, why); to_float("gamma", p.gamma, why); to_float("rP", p.rP, why);
+  d.twin.problem = pardyn_py::twin_problem(why, why.empty() ? d.md.cast<float>(d.mf) : Status::NonFiniteInput);
+}
 
 [[noreturn]] void bad_param(const std::string& name, const std::string& why, double value) {
   throw py::value_error("Delta: " + name + " " + why + ", got " + py::str(py::float_(value)).cast<std::string>());
@@ -42,7 +60,12 @@ double number(const char* name, const py::handle& o) {
   if (o.is_none() || py::isinstance<py::bool_>(o) ||
       !(py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o) || py::hasattr(o, "__float__")))
     throw py::value_error(std::string("Delta: ") + name + " must be a number, got " + py::repr(o).cast<std::string>());
-  return o.cast<double>();
+  try {
+    return o.cast<double>();
+  } catch (const py::error_already_set&) {
+  } catch (const py::cast_error&) {
+  }
+  throw py::value_error(std::string("Delta: ") + name + " must be one number, got " + py::repr(o).cast<std::string>());
 }
 double finite_param(const char* name, const py::handle& o) {
   const double v = number(name, o);
@@ -102,7 +125,7 @@ PyDelta make_delta(py::object R, py::object r, py::object L, py::object l, py::o
     throw py::value_error("Delta: gamma: the three leg azimuths must be distinct (" +
                           std::string(pardyn::to_string(st)) + ")");
   }
-  d.mf = d.md.cast<float>();
+  make_twin(d);
   return d;
 }
 
@@ -420,7 +443,7 @@ Every method takes one state (shape (3,)) or a trajectory (shape (N, 3)).)doc");
   c.def_static("brinker2015", [] {
     PyDelta d;
     (void)dl::DeltaModel<double>::create(dl::brinker2015<double>(), d.md);
-    d.mf = d.md.cast<float>();
+    make_twin(d);
     return d;
   }, "The reference robot of Brinker, Corves, Wahle (2015), Table 1.");
   c.def("with_payload", [](const PyDelta& d, double mass) {
@@ -428,7 +451,7 @@ Every method takes one state (shape (3,)) or a trajectory (shape (N, 3)).)doc");
     if (!(mass >= 0)) throw py::value_error("with_payload: mass must be >= 0");
     PyDelta o;
     if (!pardyn::ok(d.md.with_payload(mass, o.md))) throw py::value_error("with_payload: invalid mass");
-    o.mf = o.md.cast<float>();
+    make_twin(o);
     return o;
   }, "mass"_a, "A copy with `mass` [kg] added to the platform.");
 

@@ -28,16 +28,41 @@ using pardyn_py::vec;
 struct PyRPS3 {
   rp::RPS3Model<double> md;
   rp::RPS3Model<float> mf;
+  pardyn_py::FloatTwin twin;  // why mf is not this robot (empty: it is)
   template <class S> const rp::RPS3Model<S>& model() const;
 };
 template <> const rp::RPS3Model<double>& PyRPS3::model<double>() const { return md; }
-template <> const rp::RPS3Model<float>& PyRPS3::model<float>() const { return mf; }
+template <> const rp::RPS3Model<float>& PyRPS3::model<float>() const {
+  twin.check("RPS3");
+  return mf;
+}
+
+// The float32 twin. RPS3Model::cast<float>() has no Status form and silently returns the
+// default robot when a parameter overflows or underflows in float: the parameters are
+// converted here (an overflow is named, not converted) and create()'s status is kept.
+void make_twin(PyRPS3& d) {
+  const auto& p = d.md.params();
+  std::string why;
+  using pardyn_py::to_float;
+  rp::RPS3Params<float> q;
+  q.l0 = to_float("l0", p.l0, why); q.r = to_float("r", p.r, why); q.h = to_float("h", p.h, why);
+  q.lambda0 = to_float("lambda0", p.lambda0, why); q.l1 = to_float("l1", p.l1, why); q.l2 = to_float("l2", p.l2, why);
+  q.c1 = to_float("c1", p.c1, why); q.c2 = to_float("c2", p.c2, why); q.m1 = to_float("m1", p.m1, why);
+  q.m2 = to_float("m2", p.m2, why); q.mp = to_float("mp", p.mp, why); q.J1 = to_float("J1", p.J1, why);
+  q.J2 = to_float("J2", p.J2, why); q.Jp = to_float("Jp", p.Jp, why); q.g0 = to_float("g", p.g0, why);
+  d.twin.problem = pardyn_py::twin_problem(why, why.empty() ? rp::RPS3Model<float>::create(q, d.mf) : Status::NonFiniteInput);
+}
 
 double number(const char* name, const py::handle& o) {
   if (o.is_none() || py::isinstance<py::bool_>(o) ||
       !(py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o) || py::hasattr(o, "__float__")))
     throw py::value_error(std::string("RPS3: ") + name + " must be a number, got " + py::repr(o).cast<std::string>());
-  const double v = o.cast<double>();
+  double v;
+  try {
+    v = o.cast<double>();
+  } catch (const std::exception&) {  // an array of two numbers has __float__; 2**2000 overflows
+    throw py::value_error(std::string("RPS3: ") + name + " must be one number, got " + py::repr(o).cast<std::string>());
+  }
   if (!std::isfinite(v)) throw py::value_error(std::string("RPS3: ") + name + " must be finite");
   return v;
 }
@@ -102,7 +127,7 @@ PyRPS3 make(py::object l0, py::object r, py::object h, py::object lambda0, py::o
   if (!pardyn::ok(st))
     throw py::value_error(std::string("RPS3: inertia tensors must be symmetric with non-negative moments obeying "
                                       "the triangle inequality (") + pardyn::to_string(st) + ")");
-  d.mf = d.md.cast<float>();
+  make_twin(d);
   return d;
 }
 
@@ -186,7 +211,7 @@ Task coordinates x = (z, alpha1, alpha2); joints q of the actuation "revolute" (
   c.def_static("staicu_example", [] {
     PyRPS3 d;
     (void)rp::RPS3Model<double>::create(rp::staicu_example<double>(), d.md);
-    d.mf = d.md.cast<float>();
+    make_twin(d);
     return d;
   }, "The paper's example robot (l0 = 1, r = 0.5, h = 1.2, lambda0 = 0.35, l1 = 0.7, m1 = m2 = 0.5, mp = 5).");
 #define PARDYN_PROP(name, doc) c.def_property_readonly(#name, [](const PyRPS3& d) { return d.md.params().name; }, doc)

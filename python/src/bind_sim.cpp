@@ -25,30 +25,67 @@ using V3 = pardyn::Vec3<double>;
 using Traits = dl::DeltaTraits<double>;
 using Arr = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+// One number (bool, str, None and arrays of several values refused with a TypeError naming it).
+double number(py::handle o, const std::string& name) {
+  if (o.is_none() || py::isinstance<py::bool_>(o) || py::isinstance<py::str>(o) ||
+      !(py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o) || py::hasattr(o, "__float__")))
+    throw py::type_error("simulate: " + name + " must be a number, got " + py::repr(o).cast<std::string>());
+  try {
+    return o.cast<double>();
+  } catch (const std::exception&) {  // an array of two numbers has __float__; 2**2000 overflows
+    throw py::type_error("simulate: " + name + " must be one number, got " + py::repr(o).cast<std::string>());
+  }
+}
 double num(const py::dict& d, const char* key, double fallback) {
-  return d.contains(key) && !d[key].is_none() ? d[key].cast<double>() : fallback;
+  return d.contains(key) && !d[key].is_none() ? number(d[key], key) : fallback;
 }
 
-// A scalar (broadcast to the three joints) or three values.
-V3 vec3(py::handle o, const char* name) {
-  Arr a = py::cast<Arr>(o);
-  if (a.ndim() == 0 || (a.ndim() == 1 && a.shape(0) == 1)) return V3::Constant(a.data()[0]);
-  if (a.ndim() != 1 || a.shape(0) != 3) throw py::value_error(std::string("simulate: ") + name + " must be a number or three numbers");
-  return V3(a.at(0), a.at(1), a.at(2));
+// A scalar (broadcast to the three joints) or three values, not NaN (inf only where allowed:
+// the "no limit" defaults of u_max and tau_max).
+V3 vec3(py::handle o, const char* name, bool allow_inf = false) {
+  Arr a;
+  bool real = true;
+  if (py::isinstance<py::str>(o) || py::isinstance<py::bool_>(o) || o.is_none()) real = false;
+  if (real) {
+    py::array any = py::array::ensure(o);
+    if (!any) PyErr_Clear();
+    if (!any || any.dtype().kind() == 'c' || any.dtype().kind() == 'U' || any.dtype().kind() == 'S' ||
+        any.dtype().kind() == 'V' || any.dtype().kind() == 'O')
+      real = false;
+  }
+  if (real) {
+    try {
+      a = py::cast<Arr>(o);
+    } catch (const std::exception&) {
+      real = false;
+    }
+  }
+  if (!real) throw py::type_error(std::string("simulate: ") + name + " must be a number or three numbers, got " +
+                                  py::repr(o).cast<std::string>());
+  V3 v;
+  if (a.ndim() == 0 || (a.ndim() == 1 && a.shape(0) == 1)) v = V3::Constant(a.data()[0]);
+  else if (a.ndim() == 1 && a.shape(0) == 3) v = V3(a.at(0), a.at(1), a.at(2));
+  else throw py::value_error(std::string("simulate: ") + name + " must be a number or three numbers");
+  for (int i = 0; i < 3; ++i)
+    if (std::isnan(v(i)) || (!allow_inf && !std::isfinite(v(i))))
+      throw py::value_error(std::string("simulate: ") + name + (allow_inf ? " must not be NaN" : " must be finite"));
+  return v;
 }
-V3 vec3(const py::dict& d, const char* key, double fallback) {
-  return d.contains(key) && !d[key].is_none() ? vec3(d[key], key) : V3::Constant(fallback);
+V3 vec3(const py::dict& d, const char* key, double fallback, bool allow_inf = false) {
+  return d.contains(key) && !d[key].is_none() ? vec3(d[key], key, allow_inf) : V3::Constant(fallback);
 }
 
 dl::DeltaParams<double> params_from(const py::dict& d, double payload) {
   dl::DeltaParams<double> p;
-  p.R = d["R"].cast<double>();
-  p.r = d["r"].cast<double>();
-  p.L = d["L"].cast<double>();
-  p.l = d["l"].cast<double>();
-  p.m1 = d["m1"].cast<double>();
-  p.m2 = d["m2"].cast<double>();
-  p.mP = d["mP"].cast<double>() + payload;
+  for (const char* key : {"R", "r", "L", "l", "m1", "m2", "mP"})
+    if (!d.contains(key)) throw py::value_error(std::string("simulate: robot must be Delta.to_dict(), it has no ") + key);
+  p.R = number(d["R"], "R");
+  p.r = number(d["r"], "r");
+  p.L = number(d["L"], "L");
+  p.l = number(d["l"], "l");
+  p.m1 = number(d["m1"], "m1");
+  p.m2 = number(d["m2"], "m2");
+  p.mP = number(d["mP"], "mP") + payload;
   dl::apply_default_inertia(p);
   p.c1 = num(d, "c1", p.c1);
   p.I1 = num(d, "I1", p.I1);
@@ -78,7 +115,7 @@ dl::DynamicsOptions<double> options_from(const py::object& forearm) {
     else if (s == "B") opt.forearm = dl::ForearmModel<double>::model_B();
     else throw py::value_error("simulate: model must be \"complete\", \"A\", \"B\" or nu1 in [0, 1]");
   } else {
-    const double nu1 = forearm.cast<double>();
+    const double nu1 = number(forearm, "model (\"complete\", \"A\", \"B\" or nu1 in [0, 1])");
     if (!(nu1 >= 0 && nu1 <= 1)) throw py::value_error("simulate: model nu1 must be in [0, 1]");
     opt.forearm = dl::ForearmModel<double>::simplified(nu1);
   }
@@ -91,14 +128,20 @@ ps::PidGains<double, 3> pid_gains(const py::dict& g) {
   out.ki = vec3(g, "ki", 0);
   out.kd = vec3(g, "kd", 0);
   out.n = vec3(g, "n", 100);
-  out.u_max = vec3(g, "u_max", std::numeric_limits<double>::infinity());
+  out.u_max = vec3(g, "u_max", std::numeric_limits<double>::infinity(), true);
   out.kaw = vec3(g, "kaw", 0);
+  if (g.contains("anti_windup") && !py::isinstance<py::str>(g["anti_windup"]))
+    throw py::type_error("simulate: anti_windup must be \"clamping\" or \"back_calculation\"");
   const std::string aw = g.contains("anti_windup") ? g["anti_windup"].cast<std::string>() : "clamping";
   if (aw == "clamping") out.anti_windup = ps::AntiWindup::Clamping;
   else if (aw == "back_calculation") out.anti_windup = ps::AntiWindup::BackCalculation;
   else throw py::value_error("simulate: anti_windup must be \"clamping\" or \"back_calculation\"");
   return out;
 }
+
+// The recorded time series are allocated up front (11 arrays of 3 doubles per sample): a
+// bound that keeps a mistyped duration from asking for terabytes.
+constexpr long kMaxSamples = 10000000;
 
 Arr rows(py::ssize_t n, py::ssize_t w) { return w == 1 ? Arr({n}) : Arr({n, w}); }
 
@@ -209,9 +252,22 @@ py::dict run_with(const Inputs& in, const Actuators& act, const V3& armature) {
 }
 
 Arr checked_rows(const py::object& o, const char* name, py::ssize_t n) {
-  Arr a = py::cast<Arr>(o);
+  Arr a;
+  py::array any = py::array::ensure(o);
+  if (!any) PyErr_Clear();
+  const bool real = any && any.dtype().kind() != 'c' && any.dtype().kind() != 'U' && any.dtype().kind() != 'S' &&
+                    any.dtype().kind() != 'V' && any.dtype().kind() != 'O';
+  try {
+    if (real) a = py::cast<Arr>(o);
+  } catch (const std::exception&) {
+  }
+  if (!a) throw py::type_error(std::string("simulate: ") + name + " must be an array of real numbers");
   if (a.ndim() != 2 || a.shape(1) != 3 || (n >= 0 && a.shape(0) != n))
     throw py::value_error(std::string("simulate: ") + name + " must have shape (K, 3) like the others");
+  const double* v = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw py::value_error(std::string("simulate: ") + name + ": sample " + std::to_string(i / 3) + " is not finite");
   return a;
 }
 
@@ -224,18 +280,24 @@ py::dict simulate_delta(const py::dict& robot, double payload, const py::object&
   Inputs in;
   in.plant_model = model_from(robot, payload, "payload");
   in.control_model =
-      model_from(robot, controller_payload.is_none() ? payload : controller_payload.cast<double>(), "controller_payload");
+      model_from(robot, controller_payload.is_none() ? payload : number(controller_payload, "controller_payload"),
+                 "controller_payload");
   in.options = options_from(model);
   in.joint_damping = vec3(joint_damping, "joint_damping");
+  if (!(in.joint_damping.minCoeff() >= 0)) throw py::value_error("simulate: joint_damping must be >= 0");
   in.controller = controller;
   in.gains = gains;
   in.preload = preload;
-  if (!(dt > 0) || steps < 0 || control_every < 1 || record_every < 1 || !(ref_dt > 0))
+  if (!(dt > 0) || !std::isfinite(dt) || steps < 0 || control_every < 1 || record_every < 1 || !(ref_dt > 0) ||
+      !std::isfinite(ref_dt))
     throw py::value_error("simulate: dt and ref_dt must be > 0, steps >= 0, control_every and record_every >= 1");
   in.rs.dt = dt;
   in.rs.steps = steps;
   in.rs.control_every = control_every;
   in.rs.record_every = record_every;
+  if (steps / record_every > kMaxSamples)
+    throw py::value_error("simulate: steps / record_every must be at most " + std::to_string(kMaxSamples) +
+                          " recorded samples; raise record_every or shorten the run");
   if (integrator == "rk4") in.rs.integrator = ps::Integrator::RK4;
   else if (integrator == "semi_implicit_euler") in.rs.integrator = ps::Integrator::SemiImplicitEuler;
   else throw py::value_error("simulate: integrator must be \"rk4\" or \"semi_implicit_euler\"");
@@ -277,10 +339,11 @@ py::dict simulate_delta(const py::dict& robot, double payload, const py::object&
 
   if (motors.is_none()) {
     ps::IdealTorqueSet<double, 3> act;
-    if (!pardyn::ok(ps::IdealTorqueSet<double, 3>::create(vec3(tau_max, "tau_max"), V3::Zero(), act)))
+    if (!pardyn::ok(ps::IdealTorqueSet<double, 3>::create(vec3(tau_max, "tau_max", true), V3::Zero(), act)))
       throw py::value_error("simulate: tau_max must be > 0");
     return run_with(in, act, act.armature());
   }
+  if (!py::isinstance<py::dict>(motors)) throw py::type_error("simulate: motors must be a dict of DCMotor fields or None");
   const py::dict md = motors.cast<py::dict>();
   ps::DCMotorParams<double> mp;
   mp.R = num(md, "R", mp.R);

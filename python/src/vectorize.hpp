@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,8 +60,21 @@ inline bool wants_float32(py::handle first) {
          py::reinterpret_borrow<py::array>(first).dtype().is(py::dtype::of<float>());
 }
 
+// Real numbers only: complex values would lose their imaginary part and strings would be
+// parsed ("1.2" -> 1.2) by NumPy's forced cast, so both are refused (ValueError) before it.
+inline void require_real(const char* fn, const Input& in) {
+  if (in.value.is_none()) return;  // refused below with the shape message
+  py::array a = py::array::ensure(in.value);
+  if (!a) { PyErr_Clear(); return; }  // not array-like: the cast below refuses it
+  const char kind = a.dtype().kind();
+  if (kind == 'c' || kind == 'U' || kind == 'S' || kind == 'V' || kind == 'M' || kind == 'm')
+    throw py::value_error(std::string(fn) + ": " + in.name + " must be an array of numbers (real), got dtype " +
+                          py::str(a.dtype()).cast<std::string>());
+}
+
 template <class S>
 Array<S> as_array(const char* fn, const Input& in) {
+  require_real(fn, in);
   try {
     return py::cast<Array<S>>(in.value);
   } catch (const py::error_already_set&) {
@@ -157,6 +171,48 @@ py::object vectorize(const char* fn, const std::array<Input, K>& inputs, const s
   py::tuple t(M);
   for (std::size_t j = 0; j < M; ++j) t[j] = std::move(out[j]);
   return std::move(t);
+}
+
+// The float32 twin of a robot. A parameter valid in double can overflow float (a mass of
+// 1e39 becomes inf) or underflow to an invalid 0 (r = 1e-50):
+// the model's silent cast<float>() would then compute another robot (the default one). The
+// bindings build the twin through float_twin() and keep `problem` instead; model<float>()
+// raises it at the first float32 call, float64 calls are unaffected.
+struct FloatTwin {
+  std::string problem;  // empty: the float32 model is the same robot
+  void check(const char* family) const {
+    if (!problem.empty())
+      throw py::value_error(std::string(family) + ": this robot has no float32 model (" + problem +
+                            "); call it with float64 arrays");
+  }
+};
+
+// Adds "name = v overflows float32" to `why` if |v| exceeds the float range; returns float(v)
+// (0 when it overflows, so that no out-of-range conversion happens).
+inline float to_float(const char* name, double v, std::string& why) {
+  if (std::abs(v) > double(std::numeric_limits<float>::max())) {
+    if (why.empty()) {
+      std::ostringstream s;
+      s << name << " = " << v << " overflows float32";
+      why = s.str();
+    }
+    return 0.0f;
+  }
+  return static_cast<float>(v);
+}
+template <int R, int C>
+Eigen::Matrix<float, R, C> to_float(const char* name, const Eigen::Matrix<double, R, C>& m, std::string& why) {
+  Eigen::Matrix<float, R, C> out;
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < C; ++j) out(i, j) = to_float(name, m(i, j), why);
+  return out;
+}
+// After create() of the float parameters: the twin's status (Ok or why it is not the robot).
+inline std::string twin_problem(const std::string& overflow, pardyn::Status st) {
+  if (!overflow.empty()) return overflow;
+  if (pardyn::ok(st)) return std::string();
+  return std::string("its parameters are not valid in float32: ") + pardyn::to_string(st) +
+         ", e.g. a length that underflows to 0";
 }
 
 // Runs body(S{}) with S = float for float32 input, double otherwise.

@@ -205,7 +205,9 @@ def test_trajectory_rows_equal_single_states_and_bad_rows_are_named(name, n, dat
 
 
 number_or_junk = st.one_of(st.floats(), st.floats(1e-3, 3.0), st.integers(-3, 3), st.none(), st.text(max_size=3),
-                           st.booleans(), st.just([1.0]), st.just(np.float32(0.5)), st.just(np.array(0.3)))
+                           st.booleans(), st.just([1.0]), st.just(np.float32(0.5)), st.just(np.array(0.3)),
+                           # these two raised RuntimeError (the cast after the __float__ test failed)
+                           st.just(np.array([1.0, 2.0])), st.just(2**2000), st.just(1e39), st.just(1e-50))
 
 
 @settings(max_examples=200)
@@ -260,15 +262,30 @@ def test_float32_agrees_with_float64_where_both_succeed(p):
     assert np.max(np.abs(th32 - th)) < 1e-4
 
 
-@pytest.mark.xfail(strict=True, reason="bug: the binding builds its float32 model with DeltaModel::cast<float>(), "
-                   "which falls back to brinker2015 when a parameter is not valid in float (r = 1e-50 underflows); "
-                   "fix: use the Status overload cast<float>(out) in python/src/bind_delta.cpp and refuse or flag it")
 def test_float32_model_is_the_same_robot_even_for_parameters_invalid_in_float():
+    """The binding builds its float32 model with the Status overload of DeltaModel::cast (the
+    silent cast<float>() fell back to brinker2015 for r = 1e-50): float32 calls of a robot
+    that is not valid in float raise, float64 calls are unaffected."""
     robot = pardyn.Delta(R=0.2, r=1e-50, L=0.35, l=0.9, m1=0.65, m2=0.375, mP=2.5)
     p = np.array([0.05, -0.03, -0.8])
     th64 = robot.inverse_kinematics(p)
     try:
         th32 = robot.inverse_kinematics(p.astype(np.float32))
-    except ValueError:
+    except ValueError as e:
+        assert "Delta: this robot has no float32 model" in str(e)
         return  # refusing float32 for this robot is acceptable
     assert np.max(np.abs(th32 - th64)) < 1e-4
+
+
+@pytest.mark.parametrize("kw", [dict(mP=1e39), dict(m1=1e39), dict(Im=1e39), dict(g=1e39), dict(rP=[0.0, 0.0, 1e39])])
+def test_float32_of_parameters_that_overflow_float_is_refused_by_name(kw):
+    """A parameter beyond the float range (converting it is undefined behaviour) is named,
+    at every float32 call; float64 calls are unaffected."""
+    base = dict(R=0.2, r=0.07, L=0.35, l=0.9, m1=0.65, m2=0.375, mP=2.5)
+    base.update(kw)
+    robot = pardyn.Delta(**base)
+    key = next(iter(kw))
+    for name in ("inverse_kinematics", "gravity_torques"):
+        with pytest.raises(ValueError, match=f"no float32 model.*{key if key != 'rP' else 'rP'}.*overflows float32"):
+            getattr(robot, name)((P0 if name == "inverse_kinematics" else TH0).astype(np.float32))
+    assert robot.inverse_kinematics(P0).dtype == np.float64
