@@ -50,16 +50,26 @@ set(_exporter_sources
 add_custom_command(OUTPUT ${_mjcf}
   COMMAND ${PARDYN_ENGINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_mjcf.py ${_mjcf}
   DEPENDS ${_exporter_sources} COMMENT "Exporting the Delta to MJCF")
-add_custom_target(engines_mjcf DEPENDS ${_mjcf})
+# The Carpal Wrist prototype with its benchmark states as keyframes.
+set(_carpal_mjcf "${CMAKE_CURRENT_BINARY_DIR}/carpal_canfield1997.xml")
+add_custom_command(OUTPUT ${_carpal_mjcf}
+  COMMAND ${PARDYN_ENGINES_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_carpal_mjcf.py ${_carpal_mjcf}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export_carpal_mjcf.py
+    ${PROJECT_SOURCE_DIR}/python/pardyn/engines/mjcf_carpal.py
+    ${PROJECT_SOURCE_DIR}/python/pardyn/engines/tree_carpal.py
+    ${PROJECT_SOURCE_DIR}/python/pardyn/engines/pinocchio_carpal.py
+    ${PROJECT_SOURCE_DIR}/python/pardyn/engines/mjcf.py
+  COMMENT "Exporting the Carpal Wrist to MJCF")
+add_custom_target(engines_mjcf DEPENDS ${_mjcf} ${_carpal_mjcf})
 
 # Pinocchio and MuJoCo are compiled once (engines_cases.cpp: Pinocchio's headers are heavy),
 # pardyn's kernels in a small unit of their own (engines_pardyn.cpp).
-add_library(pardyn_engines_cases STATIC engines_cases.cpp engines_pardyn.cpp)
+add_library(pardyn_engines_cases STATIC engines_cases.cpp engines_pardyn.cpp carpal_cases.cpp carpal_pardyn.cpp)
 target_link_libraries(pardyn_engines_cases PUBLIC pardyn::pardyn pinocchio::pinocchio_headers pardyn_engines_mujoco)
 foreach(name engines_bench engines_instructions)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE pardyn_engines_cases)
-  target_compile_definitions(${name} PRIVATE PARDYN_ENGINES_MJCF="${_mjcf}")
+  target_compile_definitions(${name} PRIVATE PARDYN_ENGINES_MJCF="${_mjcf}" PARDYN_ENGINES_CARPAL_MJCF="${_carpal_mjcf}")
   set_target_properties(${name} PROPERTIES BUILD_RPATH "${_mujoco_dir}")
   add_dependencies(${name} engines_mjcf)
 endforeach()

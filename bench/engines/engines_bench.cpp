@@ -1,13 +1,16 @@
 // pardyn against Pinocchio (closed-loop inverse dynamics of the Delta: the same torques from
 // the same platform states) and pardyn's forward dynamics against MuJoCo's mj_forward on the
-// exported model, in one binary and one run. Before timing, the answers are compared and the
-// differences reported in the benchmark context (docs/engines.md, docs/performance.md).
+// exported model, in one binary and one run; the same forward-dynamics pair for the Carpal Wrist
+// prototype (carpal_cases.hpp). Before timing, the answers are compared and the differences
+// reported in the benchmark context (docs/engines.md, docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "carpal_cases.hpp"
 #include "delta_cases.hpp"
 
 namespace {
@@ -16,6 +19,11 @@ using engines::DeltaSample;
 
 engines::EngineCases& cases() {
   static engines::EngineCases c(PARDYN_ENGINES_MJCF, 256);
+  return c;
+}
+
+engines::CarpalCases& carpal_cases() {
+  static engines::CarpalCases c(PARDYN_ENGINES_CARPAL_MJCF);
   return c;
 }
 
@@ -42,6 +50,18 @@ void report_agreement() {
   benchmark::AddCustomContext("mujoco_vs_pardyn_thetadd_max_rel", sci(acc_rel));
   benchmark::AddCustomContext("mujoco_vs_pardyn_thetadd_max_abs_rad_s2", sci(acc_abs));
   benchmark::AddCustomContext("mujoco_model", PARDYN_ENGINES_MJCF);
+  // Carpal Wrist: MuJoCo's soft constraints against pardyn's rigid answer, per state.
+  engines::CarpalCases& cc = carpal_cases();
+  std::vector<double> rel;
+  for (const engines::CarpalSample& s : cc.samples()) {
+    const Eigen::Vector3d fd = cc.pardyn_forward_dynamics(s);
+    rel.push_back((cc.mujoco_forward(s) - fd).lpNorm<Eigen::Infinity>() / fd.lpNorm<Eigen::Infinity>());
+  }
+  std::sort(rel.begin(), rel.end());
+  benchmark::AddCustomContext("carpal_states", std::to_string(rel.size()));
+  benchmark::AddCustomContext("carpal_mujoco_vs_pardyn_thetadd_median_rel", sci(rel.empty() ? 0.0 : rel[rel.size() / 2]));
+  benchmark::AddCustomContext("carpal_mujoco_vs_pardyn_thetadd_max_rel", sci(rel.empty() ? 0.0 : rel.back()));
+  benchmark::AddCustomContext("carpal_mujoco_model", PARDYN_ENGINES_CARPAL_MJCF);
 }
 
 using Kernel = Eigen::Vector3d (engines::EngineCases::*)(const DeltaSample&);
@@ -58,10 +78,26 @@ void run(benchmark::State& state, Kernel kernel) {
   state.SetItemsProcessed(state.iterations());
 }
 
+using CarpalKernel = Eigen::Vector3d (engines::CarpalCases::*)(const engines::CarpalSample&);
+
+void run_carpal(benchmark::State& state, CarpalKernel kernel) {
+  engines::CarpalCases& c = carpal_cases();
+  const std::vector<engines::CarpalSample>& samples = c.samples();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Eigen::Vector3d out = (c.*kernel)(samples[i]);
+    benchmark::DoNotOptimize(out);
+    i = (i + 1) % samples.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_InverseDynamics_pardyn(benchmark::State& st) { run(st, &engines::EngineCases::pardyn_inverse_dynamics); }
 void BM_InverseDynamics_pinocchio(benchmark::State& st) { run(st, &engines::EngineCases::pinocchio_inverse_dynamics); }
 void BM_ForwardDynamics_pardyn(benchmark::State& st) { run(st, &engines::EngineCases::pardyn_forward_dynamics); }
 void BM_ForwardDynamics_mujoco(benchmark::State& st) { run(st, &engines::EngineCases::mujoco_forward); }
+void BM_CarpalForwardDynamics_pardyn(benchmark::State& st) { run_carpal(st, &engines::CarpalCases::pardyn_forward_dynamics); }
+void BM_CarpalForwardDynamics_mujoco(benchmark::State& st) { run_carpal(st, &engines::CarpalCases::mujoco_forward); }
 
 }  // namespace
 
@@ -69,6 +105,8 @@ BENCHMARK(BM_InverseDynamics_pardyn);
 BENCHMARK(BM_InverseDynamics_pinocchio);
 BENCHMARK(BM_ForwardDynamics_pardyn);
 BENCHMARK(BM_ForwardDynamics_mujoco);
+BENCHMARK(BM_CarpalForwardDynamics_pardyn);
+BENCHMARK(BM_CarpalForwardDynamics_mujoco);
 
 int main(int argc, char** argv) {
   report_agreement();

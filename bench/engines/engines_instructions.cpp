@@ -1,23 +1,51 @@
 // Instructions per call of the four kernels of engines_bench, for callgrind:
 //   valgrind --tool=callgrind --collect-atstart=no engines_instructions <case> [calls]
-// with <case> one of pardyn_id, pinocchio_id, pardyn_fd, mujoco_forward. Collection is
+// with <case> one of pardyn_id, pinocchio_id, pardyn_fd, mujoco_forward (Delta) or
+// carpal_pardyn_fd, carpal_mujoco_forward (Carpal Wrist prototype). Collection is
 // switched on only around the timed loop (CALLGRIND_TOGGLE_COLLECT), so the total Ir divided
-// by the number of calls is the cost of one call. bench/engines/run.sh does this for all four.
+// by the number of calls is the cost of one call. bench/engines/run.sh does this for all six.
 #include <valgrind/callgrind.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "carpal_cases.hpp"
 #include "delta_cases.hpp"
+
+namespace {
+
+// The Carpal cases: the same loop over CarpalCases' samples.
+int run_carpal(const char* which, int calls) {
+  engines::CarpalCases c(PARDYN_ENGINES_CARPAL_MJCF);
+  using Kernel = Eigen::Vector3d (engines::CarpalCases::*)(const engines::CarpalSample&);
+  Kernel kernel = nullptr;
+  if (!std::strcmp(which, "carpal_pardyn_fd")) kernel = &engines::CarpalCases::pardyn_forward_dynamics;
+  if (!std::strcmp(which, "carpal_mujoco_forward")) kernel = &engines::CarpalCases::mujoco_forward;
+  if (!kernel || c.samples().empty()) {
+    std::fprintf(stderr, "unknown case %s (or no Carpal samples)\n", which);
+    return 2;
+  }
+  const std::vector<engines::CarpalSample>& samples = c.samples();
+  double sink = 0;
+  for (int k = 0; k < 8; ++k) sink += (c.*kernel)(samples[k % samples.size()]).sum();
+  CALLGRIND_TOGGLE_COLLECT;
+  for (int k = 0; k < calls; ++k) sink += (c.*kernel)(samples[k % samples.size()]).sum();
+  CALLGRIND_TOGGLE_COLLECT;
+  std::printf("%s calls=%d checksum=%.6g\n", which, calls, sink);
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s pardyn_id|pinocchio_id|pardyn_fd|mujoco_forward [calls]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s pardyn_id|pinocchio_id|pardyn_fd|mujoco_forward|carpal_pardyn_fd|carpal_mujoco_forward [calls]\n", argv[0]);
     return 2;
   }
   const char* which = argv[1];
   const int calls = argc > 2 ? std::atoi(argv[2]) : 1000;
+  if (!std::strncmp(which, "carpal_", 7)) return run_carpal(which, calls);
   engines::EngineCases c(PARDYN_ENGINES_MJCF, 256);
   using Kernel = Eigen::Vector3d (engines::EngineCases::*)(const engines::DeltaSample&);
   Kernel kernel = nullptr;

@@ -14,7 +14,7 @@ BIN="$BUILD/bench/engines"
 OUT=$(mktemp -d)
 "$BIN/engines_bench" --benchmark_min_time="$MIN_TIME" --benchmark_out="$OUT/bench.json" --benchmark_out_format=json
 CALLS=1000
-for c in pardyn_id pinocchio_id pardyn_fd mujoco_forward; do
+for c in pardyn_id pinocchio_id pardyn_fd mujoco_forward carpal_pardyn_fd carpal_mujoco_forward; do
   valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$OUT/cg.$c" "$BIN/engines_instructions" "$c" $CALLS \
     >/dev/null 2>"$OUT/vg.$c"
   grep -E "Collected" "$OUT/vg.$c" | awk -v c="$c" '{print c, $NF}' >>"$OUT/instructions.txt"
@@ -31,10 +31,14 @@ for line in open(f"{out}/instructions.txt"):
 rows = [("inverse dynamics (same torques from the same platform states)", "InverseDynamics_pardyn", "InverseDynamics_pinocchio",
          "pardyn_id", "pinocchio_id", "Pinocchio route"),
         ("forward dynamics (pardyn) vs mj_forward (MuJoCo)", "ForwardDynamics_pardyn", "ForwardDynamics_mujoco",
-         "pardyn_fd", "mujoco_forward", "MuJoCo mj_forward")]
+         "pardyn_fd", "mujoco_forward", "MuJoCo mj_forward"),
+        ("Carpal Wrist forward dynamics (pardyn) vs mj_forward (MuJoCo)", "CarpalForwardDynamics_pardyn",
+         "CarpalForwardDynamics_mujoco", "carpal_pardyn_fd", "carpal_mujoco_forward", "MuJoCo mj_forward")]
 ctx = b["context"]
 print("\nagreement: Pinocchio vs pardyn tau max rel", ctx.get("pinocchio_vs_pardyn_tau_max_rel"),
-      "| MuJoCo vs pardyn thetadd max rel", ctx.get("mujoco_vs_pardyn_thetadd_max_rel"), "over", ctx.get("states"), "states")
+      "| MuJoCo vs pardyn thetadd max rel", ctx.get("mujoco_vs_pardyn_thetadd_max_rel"), "over", ctx.get("states"), "states",
+      "| Carpal: MuJoCo vs pardyn thetadd median / max rel", ctx.get("carpal_mujoco_vs_pardyn_thetadd_median_rel"), "/",
+      ctx.get("carpal_mujoco_vs_pardyn_thetadd_max_rel"), "over", ctx.get("carpal_states"), "states")
 print("\n| computation | pardyn ns/call (CPU) | other ns/call (CPU) | ratio (CPU time) | pardyn instr/call | other instr/call | ratio (instructions) |")
 print("|---|---|---|---|---|---|---|")
 for title, a, o, ia, io, who in rows:
