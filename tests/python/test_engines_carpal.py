@@ -148,8 +148,12 @@ def test_pinocchio_forward_dynamics_matches_pardyn(robot):
     acc = wrist.forward_dynamics(th, thd, tau)
     acc_pin = np.array([pc.forward_dynamics(*row) for row in zip(th, thd, tau)])
     err = rel(acc_pin, acc)
-    print(f"\n[engines] Carpal {name}: pinocchio KKT forward dynamics vs pardyn, 300 states: rel {err:.3g}")
-    assert err < TOL
+    # Pinocchio's own closed-loop forward dynamics: the plate welds as its RigidConstraintModels.
+    acc_rc = np.array([pc.forward_dynamics_constrained(*row) for row in zip(th, thd, tau)])
+    err_rc = rel(acc_rc, acc)
+    print(f"\n[engines] Carpal {name}: pinocchio forward dynamics vs pardyn, 300 states: KKT with J_c rel {err:.3g}, "
+          f"constraintDynamics (RigidConstraintModel CONTACT_6D) rel {err_rc:.3g}")
+    assert err < TOL and err_rc < TOL
 
 
 # -- MuJoCo -----------------------------------------------------------------------------------

@@ -173,6 +173,30 @@ class PinocchioCarpal:
         K = np.block([[M, -Jc.T], [Jc, np.zeros((12, 12))]])
         return np.linalg.solve(K, np.concatenate([self.S @ np.asarray(tau, float) - h, -gamma]))[:NQ]
 
+    def rigid_constraint_models(self):
+        """The two plate welds as Pinocchio RigidConstraintModels (CONTACT_6D, LOCAL), with their data."""
+        frames = [self.model.frames[f] for f in self._plates]
+        models, datas = pin.StdVec_RigidConstraintModel(), pin.StdVec_RigidConstraintData()
+        for f in frames[1:]:
+            cm = pin.RigidConstraintModel(pin.ContactType.CONTACT_6D, self.model, f.parentJoint, f.placement,
+                                          frames[0].parentJoint, frames[0].placement, pin.ReferenceFrame.LOCAL)
+            models.append(cm)
+            datas.append(cm.createData())
+        return models, datas
+
+    def forward_dynamics_constrained(self, theta, thetad, tau):
+        """Joint accelerations (3,) by Pinocchio's own rigid-constraint dynamics (constraintDynamics)
+        with the plate welds as RigidConstraintModels: Pinocchio's closure, not J_c of this class."""
+        if not hasattr(self, "_constraints"):
+            self._constraints = self.rigid_constraint_models()
+            self._cdata = self.model.createData()
+            pin.initConstraintDynamics(self.model, self._cdata, *self._constraints)
+            self._prox = pin.ProximalSettings(1e-14, 1e-12, 20)
+        q, v, _ = self.tree_state(theta, thetad, np.zeros(3))
+        a = pin.constraintDynamics(self.model, self._cdata, q, v, self.S @ np.asarray(tau, float), *self._constraints,
+                                   self._prox)
+        return np.asarray(a)[list(ACTUATED)]
+
     def forward_dynamics(self, theta, thetad, tau):
         """Joint accelerations (3,) of the closed loop under actuator moments tau (3,)."""
         q, v, _ = self.tree_state(theta, thetad, np.zeros(3))
