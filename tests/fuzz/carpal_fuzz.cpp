@@ -7,28 +7,12 @@
 #include "fuzz_common.hpp"
 #include "pardyn/carpal.hpp"
 
-// Open bugs (docs/robustness.md): huge finite rates give Ok with NaN (motion_from_tool,
-// motion_from_joints, inverse_dynamics) and a NaN min_serial disables the serial guard.
-// Rates are capped and min_serial kept finite until they are fixed; 0 removes the cap.
-#ifndef PARDYN_FUZZ_RATE_CAP
-#define PARDYN_FUZZ_RATE_CAP 1e6
-#endif
-
 namespace {
 
 using namespace pardyn;
 using namespace pardyn::carpal;
 using pardyn_fuzz::check_outputs;
 using pardyn_fuzz::Reader;
-
-template <class S>
-Vec3<S> cap(Vec3<S> v) {
-  const double c = PARDYN_FUZZ_RATE_CAP;
-  if (c > 0)
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(double(v(i))) > c) v(i) = S(v(i) > S(0) ? c : -c);
-  return v;
-}
 
 template <class S>
 double tolerance() { return sizeof(S) == 4 ? 2e-3 : 1e-8; }
@@ -48,14 +32,14 @@ void run(Reader& in, std::uint8_t flags) {
   DynamicsOptions<S> opt;
   opt.method = (kind & 1) ? Method::Lagrange : Method::VirtualWork;
   if (kind & 2) {
-    opt.tol.min_serial = in.mapped<S>(-1e-3, 1e-2);  // mapped: see the open bug above
+    opt.tol.min_serial = in.value<S>(raw, -1e-3, 1e-2);
     opt.tol.min_parallel = in.value<S>(raw, -1e-3, 1e-2);
     opt.tol.min_normal_z = in.value<S>(raw, -1e-3, 1e-2);
   }
   const Vec3<S> x = in.vec<S, 3>(raw, -3.2, 3.2);
-  const Vec3<S> xd = cap(in.vec<S, 3>(raw, -5, 5)), xdd = cap(in.vec<S, 3>(raw, -50, 50));
+  const Vec3<S> xd = in.vec<S, 3>(raw, -5, 5), xdd = in.vec<S, 3>(raw, -50, 50);
   const Vec3<S> th = in.vec<S, 3>(raw, -3.2, 3.2);
-  const Vec3<S> thd = cap(in.vec<S, 3>(raw, -5, 5)), thdd = cap(in.vec<S, 3>(raw, -50, 50));
+  const Vec3<S> thd = in.vec<S, 3>(raw, -5, 5), thdd = in.vec<S, 3>(raw, -50, 50);
 
   Vec3<S> v;
   Status st = inverse_kinematics(m, x, v);

@@ -48,6 +48,40 @@ def delta():
     write("delta", "raw_double_modelA_tol", bytes([2]) + bytes([4 | 8]) + raw("d", [2 / 3, 1e-4, 1e-4] + state))
 
 
+def sim():
+    # sim_fuzz.cpp reads, after the flags byte: [payload] [R, L, Kt, J, b, gear, v_supply]
+    # tau_max(3) armature(3) command(3) qd0(3) current0(3), a kind byte, PID kp ki kd n u_max
+    # kaw (3 each), dt, four error samples (3 each, plus lo(3) hi(3) if kind & 2), reference
+    # q qd qdd, state q qd, computed-torque kp kd ki, joint damping(3), h, t0, three bytes
+    # (steps, control_every, record_every), t_step, sampled dt, sampled t.
+    q = [0.0281783163, 0.198190591, 0.111476963]
+    motor = [1.0, 0.005, 0.05, 1e-4, 0.0, 30.0, 24.0]
+    head = [20.0, 20.0, 20.0, 1e-3, 1e-3, 1e-3, 3.0, -2.0, 1.0, 0.1, -0.2, 0.3, 0.5, 0.4, 0.3]
+    pid = [150.0] * 3 + [900.0] * 3 + [3.0] * 3 + [300.0] * 3 + [24.0] * 3 + [5.0] * 3 + [1e-3]
+    errors = [0.01, -0.02, 0.005, 0.02, -0.01, 0.0, -0.01, 0.01, 0.01, 0.0, 0.0, 0.0]
+    ref = [q[0] + 0.02, q[1] - 0.01, q[2] + 0.01, 0.1, 0.0, -0.1, 1.0, 0.5, -0.5]
+    state = q + [0.2, -0.1, 0.05]
+    ct = [400.0] * 3 + [40.0] * 3 + [0.0] * 3
+    tail = [0.01, 0.01, 0.01, 1e-3, 0.0]
+    tail2 = [2e-3, 1e-3, 0.5e-3]
+    ranges = [(-10, 100)] * 3 + [(-1e-3, 1e-2)] * 3 + [(-60, 60)] * 3 + [(-20, 20)] * 3 + [(-30, 30)] * 3 + \
+             [(-10, 1000)] * 3 + [(-10, 1000)] * 3 + [(-1, 50)] * 3 + [(-10, 1000)] * 3 + [(-1, 100)] * 3 + \
+             [(-1, 100)] * 3 + [(-1e-3, 1e-2)] + [(-10, 10)] * 12 + [(-0.5, 1.5)] * 3 + [(-5, 5)] * 3 + \
+             [(-50, 50)] * 3 + [(-0.5, 1.5)] * 3 + [(-5, 5)] * 3 + [(-10, 1e4)] * 3 + [(-10, 300)] * 3 + \
+             [(-10, 1e4)] * 3 + [(-0.01, 0.1)] * 3 + [(-1e-3, 1e-2)] + [(-1, 1)]
+    steps = bytes([10, 2, 1])
+    for kind in (0, 1, 4, 5):  # anti-windup x integrator
+        write("sim", f"raw_double_kind{kind}", bytes([2 | 8]) + raw("d", motor + head) + bytes([kind]) +
+              raw("d", pid + errors + ref + state + ct + tail) + steps + raw("d", tail2))
+        write("sim", f"raw_float_kind{kind}", bytes([3 | 8]) + raw("f", motor + head) + bytes([kind]) +
+              raw("f", pid + errors + ref + state + ct + tail) + steps + raw("f", tail2))
+    write("sim", "mapped_double", bytes([0]) + mapped(head, ranges[:15]) + bytes([4]) +
+          mapped(pid + errors + ref + state + ct + tail, ranges[15:]) + steps +
+          mapped(tail2, [(-0.01, 0.02), (-1e-3, 1e-2), (-1, 1)]))
+    write("sim", "raw_double_payload", bytes([2 | 4 | 8]) + raw("d", [1.5] + motor + head) + bytes([1]) +
+          raw("d", pid + errors + ref + state + ct + tail) + steps + raw("d", tail2))
+
+
 def rps3():
     # x, xd, xdd, q, qd, qdd (rps3_fuzz.cpp); q near the central configuration (q = 0 there)
     state = [1.2, 0.05, -0.03, 0.1, -0.2, 0.05, 1.0, -2.0, 0.5, 0.01, -0.02, 0.015, 0.1, 0.05, -0.1, 1.0, 0.5, -1.0]
@@ -70,6 +104,6 @@ def carpal():
 
 
 if __name__ == "__main__":
-    families = {"delta": delta, "rps3": rps3, "carpal": carpal}
+    families = {"delta": delta, "rps3": rps3, "carpal": carpal, "sim": sim}
     for name in (sys.argv[1:] or families):
         families[name]()

@@ -8,28 +8,12 @@
 #include "fuzz_common.hpp"
 #include "pardyn/rps3.hpp"
 
-// Open bug (docs/robustness.md): huge finite task rates give Ok with NaN in
-// motion_from_platform / inverse_dynamics. Rates are capped to this magnitude until it is
-// fixed; set it to 0 to fuzz without the cap.
-#ifndef PARDYN_FUZZ_RATE_CAP
-#define PARDYN_FUZZ_RATE_CAP 1e6
-#endif
-
 namespace {
 
 using namespace pardyn;
 using namespace pardyn::rps3;
 using pardyn_fuzz::check_outputs;
 using pardyn_fuzz::Reader;
-
-template <class S>
-Vec3<S> cap(Vec3<S> v) {
-  const double c = PARDYN_FUZZ_RATE_CAP;
-  if (c > 0)
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(double(v(i))) > c) v(i) = S(v(i) > S(0) ? c : -c);
-  return v;
-}
 
 template <class S>
 double tolerance() { return sizeof(S) == 4 ? 2e-3 : 1e-8; }
@@ -55,14 +39,12 @@ void run(Reader& in, std::uint8_t flags) {
     opt.tol.min_actuation = in.value<S>(raw, -1e-3, 1e-2);
     opt.tol.min_constraint = in.value<S>(raw, -1e-3, 1e-2);
   }
-  // Open bug (docs/robustness.md): a height above ~1e154 (1e19 in float) overflows the leg
-  // length to inf and inverse_kinematics returns Ok with lambda = inf; positions are capped
-  // with the rates until it is fixed.
-  const Vec3<S> x = cap(in.vec<S, 3>(raw, -0.5, 2.5));
-  const Vec3<S> xd = cap(in.vec<S, 3>(raw, -5, 5)), xdd = cap(in.vec<S, 3>(raw, -50, 50));
-  const Vec3<S> q = cap(in.vec<S, 3>(raw, -1.0, 1.0));
-  const Vec3<S> qd = cap(in.vec<S, 3>(raw, -5, 5)), qdd = cap(in.vec<S, 3>(raw, -50, 50));
-  const Vec3<S> seed = (kind & 8) ? cap(in.vec<S, 3>(raw, -0.5, 2.5)) : Vec3<S>(m.params().h, S(0), S(0));
+  // Any bit pattern reaches every input (no cap: 1e300, inf, NaN and denormals included).
+  const Vec3<S> x = in.vec<S, 3>(raw, -0.5, 2.5);
+  const Vec3<S> xd = in.vec<S, 3>(raw, -5, 5), xdd = in.vec<S, 3>(raw, -50, 50);
+  const Vec3<S> q = in.vec<S, 3>(raw, -1.0, 1.0);
+  const Vec3<S> qd = in.vec<S, 3>(raw, -5, 5), qdd = in.vec<S, 3>(raw, -50, 50);
+  const Vec3<S> seed = (kind & 8) ? in.vec<S, 3>(raw, -0.5, 2.5) : Vec3<S>(m.params().h, S(0), S(0));
 
   RPS3Pose<S> pose;
   Status st = inverse_kinematics(m, x, pose, opt.tol);

@@ -185,17 +185,31 @@ Status forward_kinematics(const DeltaModel<S>& m, const In3<S>& theta, DeltaPose
     st[i] = sin(theta(i));
     C[i] = (q.R - q.r + q.L * ct[i]) * m.e(i) + Vec3<S>(S(0), S(0), -q.L * st[i]);
   }
-  const Vec3<S> a = C[1] - C[0], b = C[2] - C[0];
+  // The intersection is computed in units of the triangle's size s (largest component of
+  // its edges): |a|^2 |b|^2 and |a x b|^2 are fourth powers of lengths and leave the float
+  // range for robots below ~1e-9 m or above ~1e9 m (denormal n2 had no correct digit left:
+  // delta_fuzz, docs/robustness.md); in units of s they are O(1) whatever the robot's size.
+  const Vec3<S> a0 = C[1] - C[0], b0 = C[2] - C[0];
+  S s = S(0);
+  for (int k = 0; k < 3; ++k) {
+    const S x = pardyn::detail::abs_value(a0(k)), y = pardyn::detail::abs_value(b0(k));
+    if (x > s) s = x;
+    if (y > s) s = y;
+  }
+  if (!(s > S(0))) { detail::zero_pose(pose); return Status::Singular; }
+  const S inv_s = S(1) / s;
+  const Vec3<S> a = a0 * inv_s, b = b0 * inv_s;
   const Vec3<S> nrm = a.cross(b);
   const S n2 = nrm.squaredNorm();
   const S scale = a.squaredNorm() * b.squaredNorm();
   if (!(n2 > S(1e-12) * scale) || !(scale > S(0))) { detail::zero_pose(pose); return Status::Singular; }
   const Vec3<S> X_rel = (a.squaredNorm() * b - b.squaredNorm() * a).cross(nrm) / (S(2) * n2);
-  const S h2 = q.l * q.l - X_rel.squaredNorm();
+  const S ls = q.l * inv_s;
+  const S h2 = ls * ls - X_rel.squaredNorm();
   if (!(h2 >= S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
   const S mu = sqrt(h2 / n2);
-  const Vec3<S> p = C[0] + X_rel - (nrm.z() >= S(0) ? mu : -mu) * nrm;
-  // h2 / n2 overflows for extreme legal geometry (a forearm of 1e17 m in float).
+  const Vec3<S> p = C[0] + s * (X_rel - (nrm.z() >= S(0) ? mu : -mu) * nrm);
+  // l / s overflows for a forearm 1e19 times the triangle (float).
   if (!pardyn::detail::all_finite(p)) { detail::zero_pose(pose); return Status::NonFiniteInput; }
   for (int i = 0; i < 3; ++i) detail::fill_leg(m, i, p, ct[i], st[i], pose.legs[i]);
   pose.p = p;

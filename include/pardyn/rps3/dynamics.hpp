@@ -53,8 +53,14 @@ Status inverse_dynamics(const RPS3Model<S>& m, Actuation a, const Vec3<S>& x, co
   if (ok(st)) st = actuation_status(mo.pose, a);
   if (ok(st)) st = efforts(m, mo, a, opt, tau);
   if (ok(st) && !pardyn::detail::all_finite(tau)) st = Status::NonFiniteInput;  // finite rates can overflow
+  Vec3<S> pw = Vec3<S>::Zero();
+  if (ok(st) && power) {
+    pw = actuator_power(mo, a, tau);
+    // tau_i qd_i overflows for finite huge rates (rps3_fuzz): the whole result is refused.
+    if (!pardyn::detail::all_finite(pw)) { st = Status::NonFiniteInput; pw.setZero(); }
+  }
   if (!ok(st)) tau.setZero();
-  if (power) *power = ok(st) ? actuator_power(mo, a, tau) : Vec3<S>::Zero();
+  if (power) *power = pw;
   return st;
 }
 

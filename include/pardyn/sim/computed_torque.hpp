@@ -60,11 +60,17 @@ class FeedForwardPid {
     const Status st = detail::model_torque<Traits>(cm_, ref.q, ref.qd, ref.qdd, tau_ff);
     if (!ok(st)) { command.setZero(); return st; }
     act_->command_for_torque(tau_ff, ref.qd, u_ff);
+    // A torque the actuator's inverse cannot express (tau / gear overflows) is no command.
+    if (!pardyn::detail::all_finite(u_ff)) { command.setZero(); return Status::NonFiniteInput; }
     // Anti-windup on the saturation of the sum: the PID's share is limited to what the
     // actuator has left beside the feed-forward.
     const Vec lim = act_->command_limit();
-    pid_.update(ref.q - q, -lim - u_ff, lim - u_ff, u_fb);
+    const Status fb = pid_.update(ref.q - q, -lim - u_ff, lim - u_ff, u_fb);
     command = u_ff + u_fb;
+    if (!ok(fb) || !pardyn::detail::all_finite(command)) {
+      command.setZero();
+      return ok(fb) ? Status::NonFiniteInput : fb;
+    }
     return Status::Ok;
   }
 
@@ -120,10 +126,13 @@ class ComputedTorque {
     const Status st = detail::model_torque<Traits>(cm_, q, qd, v, tau);
     if (!ok(st)) { command.setZero(); return st; }
     act_->command_for_torque(tau, qd, command);
-    // Anti-windup: integrate only while the actuator is not saturated.
+    if (!pardyn::detail::all_finite(command)) { command.setZero(); return Status::NonFiniteInput; }
+    // Anti-windup: integrate only while the actuator is not saturated (and the integral
+    // exists in the scalar).
     Vec applied;
     act_->applied(command, applied);
-    if ((applied - command).cwiseAbs().maxCoeff() == S(0)) integral_ += dt_ * e;
+    const Vec next = integral_ + dt_ * e;
+    if ((applied - command).cwiseAbs().maxCoeff() == S(0) && pardyn::detail::all_finite(next)) integral_ = next;
     return Status::Ok;
   }
 

@@ -44,7 +44,7 @@ class DCMotorSet {
   }
   static Status create(const DCMotorParams<S> (&p)[N], DCMotorSet& out) noexcept {
     for (int i = 0; i < N; ++i)
-      if (!p[i].valid()) return Status::InvalidParameters;
+      if (!p[i].valid() || !pardyn::detail::is_finite(p[i].gear * p[i].gear * p[i].J)) return Status::InvalidParameters;
     for (int i = 0; i < N; ++i) {
       out.m_[i] = p[i];
       out.armature_(i) = p[i].gear * p[i].gear * p[i].J;

@@ -3,7 +3,8 @@
 // (symplectic) Euler, first order, and classical Runge-Kutta 4. The right-hand side is any
 // callable  Status f(const S& t, const PlantState<S, N>& x, PlantRate<S, N>& rate)  that
 // fills qdd and the actuator-state rate; dq/dt = qd is the integrator's own business.
-// On failure the state keeps its value from before the step (finite, never NaN).
+// On failure the state keeps its value from before the step (finite, never NaN). A step
+// h that is not a positive finite number is InvalidParameters (a controller's period is).
 #include "pardyn/sim/state.hpp"
 
 namespace pardyn {
@@ -15,6 +16,7 @@ enum class Integrator { SemiImplicitEuler, RK4 };
 // the new rate: x_{k+1} = x_k + h qd_{k+1} (symplectic Euler, order 1).
 template <class S, int N, class Rates>
 Status semi_implicit_euler_step(Rates& f, const S& t, const S& h, PlantState<S, N>& x) noexcept {
+  if (!(h > S(0)) || !pardyn::detail::is_finite(h)) return Status::InvalidParameters;
   PlantRate<S, N> r;
   const Status st = f(t, x, r);
   if (!ok(st)) return st;
@@ -30,6 +32,7 @@ Status semi_implicit_euler_step(Rates& f, const S& t, const S& h, PlantState<S, 
 
 template <class S, int N, class Rates>
 Status rk4_step(Rates& f, const S& t, const S& h, PlantState<S, N>& x) noexcept {
+  if (!(h > S(0)) || !pardyn::detail::is_finite(h)) return Status::InvalidParameters;
   const S half = h / S(2);
   PlantRate<S, N> k1, k2, k3, k4;
   PlantState<S, N> x2, x3, x4;

@@ -47,6 +47,10 @@ class Pid {
     if (!(dt > S(0))) return Status::InvalidParameters;
     for (int i = 0; i < N; ++i)
       if (!(g.n(i) > S(0)) || !(g.u_max(i) > S(0)) || !(g.kaw(i) >= S(0))) return Status::InvalidParameters;
+    // The filter's gain kd n and pole n dt must exist in the scalar (kd = n = 1e200 overflows).
+    for (int i = 0; i < N; ++i)
+      if (!pardyn::detail::is_finite(g.kd(i) * g.n(i)) || !pardyn::detail::is_finite(g.n(i) * dt))
+        return Status::InvalidParameters;
     out.g_ = g;
     out.dt_ = dt;
     out.reset();
@@ -60,36 +64,53 @@ class Pid {
     primed_ = false;
   }
 
-  // One sample: error e = reference - measurement; returns the saturated output.
-  void update(const Vec& e, Vec& u) noexcept {
+  // One sample: error e = reference - measurement; the saturated output in u. A non-finite
+  // error, or one for which the law overflows (kp e, the integral or the derivative beyond
+  // the scalar's range), gives NonFiniteInput, u zero and the controller's state unchanged,
+  // so that one bad sample does not poison the integral for the rest of the run.
+  Status update(const Vec& e, Vec& u) noexcept {
     const Vec hi = g_.u_max;
     const Vec lo = -g_.u_max;
-    update(e, lo, hi, u);
+    return update(e, lo, hi, u);
   }
 
   // The same with the output held in [lo, hi] as well (lo <= 0 <= hi is not required): a
   // caller that adds its own term c to u passes lo = -u_sat - c, hi = u_sat - c, so that
   // anti-windup acts on the saturation of the sum.
-  void update(const Vec& e, const Vec& lo_in, const Vec& hi_in, Vec& u) noexcept {
-    if (!primed_) { prev_error_ = e; primed_ = true; }
+  Status update(const Vec& e, const Vec& lo_in, const Vec& hi_in, Vec& u) noexcept {
+    if (!pardyn::detail::all_finite(e)) { u.setZero(); return Status::NonFiniteInput; }
+    const Vec& prev = primed_ ? prev_error_ : e;
+    Vec deriv, integral, out;
+    bool finite = true;
     for (int i = 0; i < N; ++i) {
       const S nd = g_.n(i) * dt_;
-      deriv_(i) = (deriv_(i) + g_.kd(i) * g_.n(i) * (e(i) - prev_error_(i))) / (S(1) + nd);
-      const S raw = g_.kp(i) * e(i) + integral_(i) + deriv_(i);
+      deriv(i) = (deriv_(i) + g_.kd(i) * g_.n(i) * (e(i) - prev(i))) / (S(1) + nd);
+      const S raw = g_.kp(i) * e(i) + integral_(i) + deriv(i);
       const S hi = hi_in(i) < g_.u_max(i) ? hi_in(i) : g_.u_max(i);
       const S lo_cap = lo_in(i) > -g_.u_max(i) ? lo_in(i) : -g_.u_max(i);
       const S lo = lo_cap < hi ? lo_cap : hi;
       const S sat = raw > hi ? hi : (raw < lo ? lo : raw);
-      u(i) = sat;
+      out(i) = sat;
       const S di = g_.ki(i) * e(i);
+      integral(i) = integral_(i);
       if (g_.anti_windup == AntiWindup::BackCalculation) {
-        integral_(i) += dt_ * (di + g_.kaw(i) * (sat - raw));
+        integral(i) += dt_ * (di + g_.kaw(i) * (sat - raw));
       } else {
         const bool outward = (raw > hi && di > S(0)) || (raw < lo && di < S(0));
-        if (!outward) integral_(i) += dt_ * di;
+        if (!outward) integral(i) += dt_ * di;
       }
+      finite = finite && pardyn::detail::is_finite(raw) && pardyn::detail::is_finite(sat);
     }
+    if (!(finite && pardyn::detail::all_finite(deriv) && pardyn::detail::all_finite(integral))) {
+      u.setZero();
+      return Status::NonFiniteInput;
+    }
+    u = out;
+    deriv_ = deriv;
+    integral_ = integral;
     prev_error_ = e;
+    primed_ = true;
+    return Status::Ok;
   }
 
   const Vec& integral() const noexcept { return integral_; }
@@ -117,8 +138,7 @@ class PidController {
   }
   void reset() noexcept { pid_.reset(); }
   Status update(const S& /*t*/, const Vec& q, const Vec& /*qd*/, const JointReference<S, N>& ref, Vec& command) noexcept {
-    pid_.update(ref.q - q, command);
-    return Status::Ok;
+    return pid_.update(ref.q - q, command);
   }
   const Pid<S, N>& pid() const noexcept { return pid_; }
   Pid<S, N>& pid() noexcept { return pid_; }

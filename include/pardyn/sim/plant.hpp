@@ -94,6 +94,11 @@ struct HeldCommandDynamics {
     tau -= plant->joint_damping.cwiseProduct(x.qd);
     const Status st =
         loaded_forward_dynamics<Traits>(*plant->model, plant->options, x.q, x.qd, tau, plant->actuators->armature(), r.qdd);
+    if (ok(st) && !pardyn::detail::all_finite(r.current_rate)) {  // L di/dt overflows (L tiny)
+      r.qdd.setZero();
+      r.current_rate.setZero();
+      return Status::NonFiniteInput;
+    }
     if (!ok(st)) r.current_rate.setZero();
     return st;
   }

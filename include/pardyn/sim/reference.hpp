@@ -39,10 +39,15 @@ struct SampledReference {
   Status operator()(const S& t, JointReference<S, N>& out) const noexcept {
     using std::floor;
     out = JointReference<S, N>();
-    if (!q || count <= 0 || !(dt > S(0))) return Status::InvalidParameters;
-    // Small bias so that t = t0 + k dt computed in floating point lands on sample k.
+    if (!q || count <= 0 || !(dt > S(0)) || !pardyn::detail::is_finite(dt) || !pardyn::detail::is_finite(t0))
+      return Status::InvalidParameters;
+    if (!pardyn::detail::is_finite(t)) return Status::NonFiniteInput;
+    // Small bias so that t = t0 + k dt computed in floating point lands on sample k. The
+    // index is clamped before the conversion (a long cannot hold (t - t0) / dt = 1e300).
     const S pos = (t - t0) / dt + S(1e-6);
-    long k = pos <= S(0) ? 0L : static_cast<long>(floor(pos));
+    long k = 0;
+    if (!(pos < S(count))) k = count - 1;  // also an overflowing quotient
+    else if (pos > S(0)) k = static_cast<long>(floor(pos));
     if (k >= count) k = count - 1;
     for (int j = 0; j < N; ++j) {
       out.q(j) = q[k * N + j];

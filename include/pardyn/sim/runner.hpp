@@ -44,7 +44,8 @@ RunResult run(const Plant<Traits, Actuators>& plant, Controller& controller, con
   using S = typename Traits::Scalar;
   constexpr int N = Traits::kDof;
   RunResult res;
-  if (!plant.model || !plant.actuators || !(rs.dt > S(0)) || rs.steps < 0 || rs.control_every < 1 ||
+  if (!plant.model || !plant.actuators || !(rs.dt > S(0)) || !pardyn::detail::is_finite(rs.dt) ||
+      !pardyn::detail::is_finite(rs.t0) || rs.steps < 0 || rs.control_every < 1 ||
       rs.record_every < 1) {
     res.status = Status::InvalidParameters;
     return res;
