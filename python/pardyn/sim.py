@@ -160,9 +160,9 @@ def ruu_delta(payload=0.0):
                  gamma=np.radians([-90.0, 30.0, 150.0]))
 
 
-def _number(name, value, minimum=None, integer=False, allow_inf=False):
+def _number(name, value, minimum=None, integer=False, allow_inf=False, maximum=None):
     """value as a float (an int if integer): a real number, finite (or +inf where
-    allowed), >= minimum; TypeError/ValueError naming `name` otherwise."""
+    allowed), in [minimum, maximum]; TypeError/ValueError naming `name` otherwise."""
     kinds = (int, np.integer) if integer else (int, float, np.integer, np.floating)
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, kinds):
         raise TypeError(f"simulate: {name} must be {'an integer' if integer else 'a number'}, got {value!r}")
@@ -174,6 +174,8 @@ def _number(name, value, minimum=None, integer=False, allow_inf=False):
         raise ValueError(f"simulate: {name} must be finite, got {value!r}")
     if minimum is not None and not v >= minimum:
         raise ValueError(f"simulate: {name} must be >= {minimum}, got {value!r}")
+    if maximum is not None and not v <= maximum:
+        raise ValueError(f"simulate: {name} must be <= {maximum}, got {value!r}")
     return v
 
 
@@ -286,8 +288,8 @@ def simulate(robot, duration, *, platform: Optional[Callable] = None, joint: Opt
     dt = _number("dt", dt)
     if not dt > 0:
         raise ValueError(f"simulate: dt must be > 0, got {dt!r}")
-    control_every = _number("control_every", control_every, 1, integer=True)
-    record_every = _number("record_every", record_every, 1, integer=True)
+    control_every = _number("control_every", control_every, 1, integer=True, maximum=2**31 - 1)
+    record_every = _number("record_every", record_every, 1, integer=True, maximum=2**31 - 1)
     payload = _number("payload", payload, 0.0)
     if not duration / dt <= _MAX_STEPS:
         raise ValueError(f"simulate: duration / dt = {duration / dt:.3g} steps exceeds {_MAX_STEPS:.0e}")

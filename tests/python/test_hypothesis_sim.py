@@ -124,6 +124,14 @@ def test_arbitrary_keywords_give_a_finite_result_or_a_clear_error(data):
     assert_not_corrupted()
 
 
+@pytest.mark.parametrize("value", [2**2000, -2**2000, 2**63, np.int64(2**62), np.uint64(2**64 - 1), 10**12])
+@pytest.mark.parametrize("key", sorted(KEYWORDS))
+def test_integers_beyond_every_range(key, value):
+    """Found by a longer exploration: control_every = 2**2000 raised OverflowError."""
+    attempt(**{key: value})
+    assert_not_corrupted()
+
+
 FIELDS = {sim.DCMotor: [f.name for f in dataclasses.fields(sim.DCMotor)],
           sim.PID: [f.name for f in dataclasses.fields(sim.PID)],
           sim.ComputedTorque: [f.name for f in dataclasses.fields(sim.ComputedTorque)]}
