@@ -6,18 +6,20 @@
 # leaves the reproducer in build-fuzz/crashes/. docs/robustness.md, "Fuzzing".
 #   PARDYN_FUZZ_SECONDS  total fuzzing time shared by the harnesses (default 90)
 #   PARDYN_FUZZ_RUNS     executions per harness (default 20000), PARDYN_FUZZ_SEED (default 1)
-#   PARDYN_FUZZ_REPORT_ONLY  harnesses whose new findings are printed but do not fail the
-#                        stage (default: all three). The gate is the replay of the committed
-#                        corpus (every input that ever failed, kept as a regression): that
-#                        fails the stage; a new finding of the exploration is a bug to triage
-#                        (docs/robustness.md, "Fuzzing"), set PARDYN_FUZZ_REPORT_ONLY="" to fail on it.
+#   PARDYN_FUZZ_REPORT_ONLY  harnesses whose new exploration findings are printed but do not
+#                        fail the stage (default: none). Both the replay of the committed
+#                        corpus (every input that ever failed, kept as a regression) and the
+#                        exploration (seed 1, 20000 runs, from the committed corpus only: the
+#                        work corpus is emptied first so that the run is repeatable) gate; a
+#                        new finding is a bug to triage (docs/robustness.md, "Fuzzing"): list
+#                        the harness here only while its bug is being fixed.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$(pwd)
 JOBS=${JOBS:-$(nproc)}
 BUILD=${PARDYN_FUZZ_BUILD:-build-fuzz}
 TOTAL=${PARDYN_FUZZ_SECONDS:-90}
-REPORT_ONLY=" ${PARDYN_FUZZ_REPORT_ONLY-carpal_fuzz delta_fuzz rps3_fuzz} "
+REPORT_ONLY=" ${PARDYN_FUZZ_REPORT_ONLY-} "
 
 CXX_FUZZ=$(command -v clang++ || command -v clang++-14 || true)
 if [ -z "$CXX_FUZZ" ]; then echo "fuzz: clang++ not found (apt-get install clang libclang-rt-14-dev)"; exit 1; fi
@@ -38,7 +40,7 @@ for h in "${harnesses[@]}"; do
   family=${h%_fuzz}
   seeds="tests/fuzz/corpus/$family"
   work="$BUILD/corpus/$family"
-  mkdir -p "$work" "$seeds"
+  mkdir -p "$seeds"
   # Replay the committed seeds first (a regression test of every input that ever mattered).
   if ! "$BUILD/$h" -runs=0 "$seeds" >"$BUILD/$h.replay.log" 2>&1; then
     echo "fuzz: $h FAILED on the committed corpus ($seeds):"; tail -30 "$BUILD/$h.replay.log"; failed=1; continue
@@ -46,7 +48,9 @@ for h in "${harnesses[@]}"; do
   # A fixed seed and execution count make the stage's run repeatable (the time bound only
   # cuts it short on a slow machine, keeping a prefix of the same sequence); longer or
   # random-seeded runs are for working on the kernels: PARDYN_FUZZ_SEED, PARDYN_FUZZ_RUNS.
+  # The work corpus starts empty each time (libFuzzer adds the committed seeds to it).
   runs=${PARDYN_FUZZ_RUNS:-20000}
+  rm -rf "$work" && mkdir -p "$work"
   "$BUILD/$h" -seed="${PARDYN_FUZZ_SEED:-1}" -runs="$runs" -max_total_time="$per" -max_len=1024 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$BUILD/crashes/$h-" "$work" "$seeds" >"$BUILD/$h.log" 2>&1
   rc=$?

@@ -50,6 +50,12 @@ RunResult run(const Plant<Traits, Actuators>& plant, Controller& controller, con
     res.status = Status::InvalidParameters;
     return res;
   }
+  // A non-finite initial state is a broken sensor or a caller's bug: no sample is made of it.
+  if (!(pardyn::detail::all_finite(state.q) && pardyn::detail::all_finite(state.qd) &&
+        pardyn::detail::all_finite(state.current))) {
+    res.status = Status::NonFiniteInput;
+    return res;
+  }
   HeldCommandDynamics<Traits, Actuators> dyn;
   dyn.plant = &plant;
   JointReference<S, N> ref;
@@ -60,10 +66,17 @@ RunResult run(const Plant<Traits, Actuators>& plant, Controller& controller, con
     if (k % rs.control_every == 0) {
       Status st = reference(t, ref);
       if (ok(st)) st = controller.update(t, state.q, state.qd, ref, dyn.command);
-      if (!ok(st)) { res.status = st; break; }
+      if (ok(st) && !pardyn::detail::all_finite(dyn.command)) st = Status::NonFiniteInput;
+      if (!ok(st)) { dyn.command.setZero(); res.status = st; break; }
     }
     if (k % rs.record_every == 0 || k == rs.steps) {
       plant_outputs(plant, state, dyn.command, out);
+      // A finite state whose actuator outputs overflow (a current of 1e300 A) ends the run.
+      if (!(pardyn::detail::all_finite(out.tau) && pardyn::detail::all_finite(out.current) &&
+            pardyn::detail::all_finite(out.applied) && pardyn::detail::is_finite(t))) {
+        res.status = Status::NonFiniteInput;
+        break;
+      }
       smp.t = t;
       smp.q = state.q;
       smp.qd = state.qd;

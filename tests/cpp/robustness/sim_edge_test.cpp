@@ -290,10 +290,46 @@ TEST(SimEdge, RunFromASingularOrImpossibleStateStopsAtOnce) {
   EXPECT_EQ(r.status, Status::Unreachable);
   EXPECT_EQ(r.steps, 0);
   EXPECT_TRUE(bit_equal(y, y0));
-  y.q(0) = kNaN;
-  r = run(rig.tplant, c, HoldReference(), rs, y, sink);
+  // A non-finite initial state (sim_fuzz, seed 1: qd = inf with steps = 0 returned Ok and
+  // recorded a sample with NaN torques) is refused before any sample.
+  for (int steps : {0, 10}) {
+    for (int field = 0; field < 3; ++field) {
+      PlantState<double, 3> z = rig.x;
+      (field == 0 ? z.q : field == 1 ? z.qd : z.current)(1) = field == 1 ? kInf : kNaN;
+      FiniteSink fresh;
+      RunSettings<double> rz;
+      rz.steps = steps;
+      r = run(rig.plant, c, HoldReference(), rz, z, fresh);
+      EXPECT_EQ(r.status, Status::NonFiniteInput);
+      EXPECT_EQ(r.steps, 0);
+      EXPECT_EQ(fresh.n, 0);
+    }
+  }
+  // A finite state whose actuator outputs overflow (a current of 1.8e308 A through n Kt = 1.5)
+  // ends the run at once, unrecorded.
+  PlantState<double, 3> z = rig.x;
+  z.current.setConstant(kMax);
+  FiniteSink fresh;
+  r = run(rig.plant, c, HoldReference(), rs, z, fresh);
   EXPECT_EQ(r.status, Status::NonFiniteInput);
-  EXPECT_TRUE(sink.n > 0);
+  EXPECT_EQ(fresh.n, 0);
+  EXPECT_TRUE(fresh.finite);
+}
+
+// A controller that returns Ok with a non-finite command (a caller's own controller) does not
+// reach the plant: the run stops with NonFiniteInput.
+TEST(SimEdge, RunRefusesANonFiniteCommandFromAnyController) {
+  Rig rig;
+  ConstantCommand c;
+  c.u = V(0, kNaN, 0);
+  FiniteSink sink;
+  RunSettings<double> rs;
+  PlantState<double, 3> y = rig.x;
+  const RunResult r = run(rig.plant, c, HoldReference(), rs, y, sink);
+  EXPECT_EQ(r.status, Status::NonFiniteInput);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_EQ(sink.n, 0);
+  EXPECT_TRUE(bit_equal(y, rig.x));
 }
 
 // Model-based controllers: a torque the actuator's inverse cannot express (tau / (n Kt)
