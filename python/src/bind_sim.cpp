@@ -255,13 +255,14 @@ Arr checked_rows(const py::object& o, const char* name, py::ssize_t n) {
   Arr a;
   py::array any = py::array::ensure(o);
   if (!any) PyErr_Clear();
-  const bool real = any && any.dtype().kind() != 'c' && any.dtype().kind() != 'U' && any.dtype().kind() != 'S' &&
-                    any.dtype().kind() != 'V' && any.dtype().kind() != 'O';
+  bool real = any && any.dtype().kind() != 'c' && any.dtype().kind() != 'U' && any.dtype().kind() != 'S' &&
+              any.dtype().kind() != 'V' && any.dtype().kind() != 'O';
   try {
     if (real) a = py::cast<Arr>(o);
   } catch (const std::exception&) {
+    real = false;
   }
-  if (!a) throw py::type_error(std::string("simulate: ") + name + " must be an array of real numbers");
+  if (!real) throw py::type_error(std::string("simulate: ") + name + " must be an array of real numbers");
   if (a.ndim() != 2 || a.shape(1) != 3 || (n >= 0 && a.shape(0) != n))
     throw py::value_error(std::string("simulate: ") + name + " must have shape (K, 3) like the others");
   const double* v = a.data();
