@@ -60,14 +60,11 @@ def check_result(res, record_every=1):
     assert isinstance(res.status, str) and len(res.status) > 0
     assert isinstance(res.steps, int) and res.steps >= 0
     n = len(res.t)
-    # The last sample of a run that stopped early may hold the non-finite plant outputs that
-    # stopped it (open kernel bug: test_a_failed_run_records_only_finite_samples below).
-    finite_rows = n if res.status == "ok" else n - 1
     for k in SERIES:
         a = getattr(res, k)
         assert isinstance(a, np.ndarray) and a.dtype == np.float64, k
         assert a.shape == ((n,) if k == "t" else (n, 3)), f"{k}: shape {a.shape} for {n} samples"
-        assert np.all(np.isfinite(a[:finite_rows])), f"{k} is not finite: {a}"
+        assert np.all(np.isfinite(a)), f"{k} is not finite: {a}"
     assert np.all(np.diff(res.t) > 0)
     if res.status == "ok":  # every record_every steps and the final state
         assert n == -(-res.steps // record_every) + 1
@@ -135,10 +132,10 @@ def test_integers_beyond_every_range(key, value):
     assert_not_corrupted()
 
 
-@pytest.mark.xfail(strict=False, reason="open bug in include/pardyn/sim/runner.hpp (sim owner): run() records "
-                   "plant_outputs() without checking them, so the sample before integrate_step reports the "
-                   "non-finite state holds tau = inf (DCMotor Kt = J = 1e300)")
 def test_a_failed_run_records_only_finite_samples():
+    """Found by a longer exploration: the runner recorded plant_outputs() unchecked, so a run
+    stopped by a non-finite state held tau = inf in its last sample (fixed in the runner,
+    d95759d)."""
     res = run(motors=sim.DCMotor(Kt=1e300, J=1e300))
     assert res.status != "ok"
     for k in SERIES:
