@@ -67,7 +67,10 @@ def derive_rps3():
     beta = P[19]
     z, a1, a2 = x
     xv, xdv = sp.Matrix(x), sp.Matrix(xd)
-    a3 = sp.atan(-sp.sin(a1) * sp.sin(a2) / (sp.cos(a1) + sp.cos(a2)))
+    # alpha3 stays an undefined function a3(a1, a2) through every differentiation; its value
+    # and partial derivatives (from the closed form, below) are substituted only at the end.
+    # Substituting the atan first gives expressions thousands of times larger (minutes to derive).
+    a3 = sp.Function("a3", real=True)(a1, a2)
     Q = _rot(0, a1) * _rot(1, a2) * _rot(2, a3)
     x0 = r / 2 * (sp.sin(a1) * sp.sin(a2) * sp.sin(a3) - sp.cos(a1) * sp.cos(a3) + sp.cos(a2) * sp.cos(a3))
     y0 = r * sp.cos(a2) * sp.sin(a3)
@@ -98,15 +101,29 @@ def derive_rps3():
         out[f"pis{i}"] = _kinematic_terms(A + (rho - l2 + c2) * dhat, xv, xdv)
         out[f"height{i}"] = (sp.Matrix([(A + c1 * dhat)[2]]), sp.Matrix([(A + (rho - l2 + c2) * dhat)[2]]))
     q = sp.Matrix([qs[0], qs[2], qs[4], qs[1], qs[3], qs[5]])  # phi_A..C, lambda_A..C
-    args = (x, xd, P)
+    # a3 and its partials up to second order as plain symbols S = (a3, a3_1, a3_2, a3_11, a3_12, a3_22).
+    S = sp.symbols("s0 s1 s2 s11 s12 s22", real=True)
+    d = sp.Derivative
+    subs = {d(a3, (a1, 2)): S[3], d(a3, a1, a2): S[4], d(a3, a2, a1): S[4], d(a3, (a2, 2)): S[5],
+            d(a3, a1): S[1], d(a3, a2): S[2], a3: S[0]}
+
+    def plain(m):
+        return [sp.sympify(e).xreplace(subs) for e in (list(m) if hasattr(m, "shape") else m)]
+
+    args = (x, xd, P, S)
     lam = functools.partial(sp.lambdify, args, modules="numpy", cse=True)
     # Matrices are passed as flat row-major lists: lambdify then returns nested lists.
-    f = {k: lam([list(m) for m in v]) for k, v in out.items() if k != "Q"}
-    f["Q"] = lam(list(Q))
-    f["q"] = lam(list(q))
-    f["Jq"] = lam(list(q.jacobian(xv)))
-    f["parasitic"] = lam([x0, y0, a3])
-    f["plane_residual"] = lam(residuals)
+    f = {k: lam([plain(m) for m in v]) for k, v in out.items() if k != "Q"}
+    f["Q"] = lam(plain(Q))
+    f["q"] = lam(plain(q))
+    f["Jq"] = lam(plain(q.jacobian(xv)))
+    f["parasitic"] = lam(plain([x0, y0, a3]))
+    f["plane_residual"] = lam(plain(residuals))
+    # The closed form of the third Euler angle (the leg-plane condition, module docstring).
+    a3_closed = sp.atan(-sp.sin(a1) * sp.sin(a2) / (sp.cos(a1) + sp.cos(a2)))
+    partials = [a3_closed, sp.diff(a3_closed, a1), sp.diff(a3_closed, a2), sp.diff(a3_closed, a1, 2),
+                sp.diff(a3_closed, a1, a2), sp.diff(a3_closed, a2, 2)]
+    f["a3"] = sp.lambdify((x,), partials, modules="numpy", cse=True)
     return f
 
 
@@ -143,14 +160,18 @@ class RPS3Reference:
                        *np.diag(J1), *np.diag(J2), *np.diag(Jp), beta)
         self.f = derive_rps3()
 
+    def _a3(self, x):
+        n = x.shape[0]
+        return list(_arr(self.f["a3"](x.T), n))
+
     def _call(self, name, x, xd):
         n = x.shape[0]
-        return _arr(self.f[name](x.T, xd.T, self.params), n)
+        return _arr(self.f[name](x.T, xd.T, self.params, self._a3(x)), n)
 
     def _terms(self, name, x, xd):
         """(J (N, k, 3), velocity-product term (N, k))."""
         n = x.shape[0]
-        J, b = self.f[name](x.T, xd.T, self.params)
+        J, b = self.f[name](x.T, xd.T, self.params, self._a3(x))
         J = _arr(J, n)  # flattened (3k, n) row-major from the Matrix
         b = _arr(b, n)
         k = b.shape[0]
