@@ -1,6 +1,9 @@
 # pybind11 extension pardyn._core: every python/src/*.cpp (one bind_<family>.cpp per robot
 # family plus module.cpp) is compiled into it. Built by `pip install .` (PARDYN_BUILD_PYTHON).
 find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+# No link-time optimisation: the kernels are header templates inlined in each binding's own
+# translation unit, so LTO buys nothing here and its link took a large part of `pip install .`.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 find_package(pybind11 CONFIG REQUIRED)
 
 file(GLOB PARDYN_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
