@@ -97,16 +97,26 @@ class CarpalModel {
   // False for the source's tool-mass model (legs, nodes, rotors all massless).
   bool has_legs() const noexcept { return has_legs_; }
 
+  // The same robot in scalar T, validated again in T: a parameter that over- or underflows
+  // there is InvalidParameters and `out` is left unchanged, where cast() below would
+  // silently give the default robot.
   template <class T>
-  CarpalModel<T> cast() const noexcept {
+  Status cast(CarpalModel<T>& out) const noexcept {
     CarpalParams<T> q;
     q.l = T(p_.l); q.b = T(p_.b); q.psi = p_.psi.template cast<T>();
     q.tool_mass = T(p_.tool_mass); q.tool_inertia = p_.tool_inertia.template cast<T>();
     q.tool_com = p_.tool_com.template cast<T>();
     q.base_leg = cast_leg<T>(p_.base_leg); q.distal_leg = cast_leg<T>(p_.distal_leg);
     q.node_mass = T(p_.node_mass); q.rotor_inertia = T(p_.rotor_inertia); q.gravity = p_.gravity.template cast<T>();
+    return CarpalModel<T>::create(q, out);
+  }
+
+  // Convenience form; prefer the Status overload unless the parameters are known to be
+  // representable in T.
+  template <class T>
+  CarpalModel<T> cast() const noexcept {
     CarpalModel<T> out;
-    (void)CarpalModel<T>::create(q, out);
+    (void)cast(out);
     return out;
   }
 

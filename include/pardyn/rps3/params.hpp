@@ -133,14 +133,24 @@ class RPS3Model {
   // stroke-dependent m2 s^2.
   const S& leg_axis_inertia() const noexcept { return leg_axis_inertia_; }
 
+  // The same robot in scalar T, validated again in T: a parameter that over- or underflows
+  // there (a mass of 1e39 in float) is InvalidParameters and `out` is left unchanged, where
+  // cast() below would silently give the default robot.
   template <class T>
-  RPS3Model<T> cast() const noexcept {
+  Status cast(RPS3Model<T>& out) const noexcept {
     RPS3Params<T> q;
     q.l0 = T(p_.l0); q.r = T(p_.r); q.h = T(p_.h); q.lambda0 = T(p_.lambda0); q.l1 = T(p_.l1); q.l2 = T(p_.l2);
     q.c1 = T(p_.c1); q.c2 = T(p_.c2); q.m1 = T(p_.m1); q.m2 = T(p_.m2); q.mp = T(p_.mp);
     q.J1 = p_.J1.template cast<T>(); q.J2 = p_.J2.template cast<T>(); q.Jp = p_.Jp.template cast<T>(); q.g0 = T(p_.g0);
+    return RPS3Model<T>::create(q, out);
+  }
+
+  // Convenience form; prefer the Status overload unless the parameters are known to be
+  // representable in T.
+  template <class T>
+  RPS3Model<T> cast() const noexcept {
     RPS3Model<T> out;
-    (void)RPS3Model<T>::create(q, out);
+    (void)cast(out);
     return out;
   }
 

@@ -205,3 +205,15 @@ TEST(CarpalDynamics, FailuresAreReportedWithZeroedOutputs) {
   bad.gravity.x() = NAN;
   EXPECT_EQ(CarpalModel<double>::create(bad, out), Status::NonFiniteInput);
 }
+
+TEST(CarpalDynamics, CastToFloatReportsParametersInvalidInFloat) {
+  CarpalParams<double> q;
+  q.tool_mass = 1e39;  // a valid double, infinite in float
+  CarpalModel<double> md;
+  ASSERT_EQ(CarpalModel<double>::create(q, md), Status::Ok);
+  CarpalModel<float> mf;
+  EXPECT_EQ(md.cast<float>(mf), Status::NonFiniteInput);
+  EXPECT_FLOAT_EQ(mf.params().tool_mass, CarpalParams<float>().tool_mass) << "out must be left unchanged";
+  EXPECT_EQ(CarpalModel<double>().cast<float>(mf), Status::Ok);
+  EXPECT_FLOAT_EQ(mf.params().l, float(CarpalParams<double>().l));
+}

@@ -210,6 +210,24 @@ TEST(Rps3Dynamics, InvalidParametersAreRefused) {
   EXPECT_EQ(RPS3Model<double>::create(p, m), Status::NonFiniteInput);
 }
 
+TEST(Rps3Dynamics, CastToFloatReportsParametersInvalidInFloat) {
+  RPS3Params<double> p = staicu_example<double>();
+  p.mp = 1e39;  // a valid double, infinite in float
+  RPS3Model<double> md;
+  ASSERT_EQ(RPS3Model<double>::create(p, md), Status::Ok);
+  RPS3Model<float> mf;
+  EXPECT_EQ(md.cast<float>(mf), Status::NonFiniteInput);
+  EXPECT_FLOAT_EQ(mf.params().mp, staicu_example<float>().mp) << "out must be left unchanged";
+  p = staicu_example<double>();
+  p.Jp = 1e-50 * p.Jp;  // positive in double, all zero in float: still a valid (massless) tensor
+  p.m1 = 1e-50;
+  ASSERT_EQ(RPS3Model<double>::create(p, md), Status::Ok);
+  EXPECT_EQ(md.cast<float>(mf), Status::Ok);
+  EXPECT_EQ(mf.params().m1, 0.0f);
+  EXPECT_EQ(kModel.cast<float>(mf), Status::Ok);
+  EXPECT_FLOAT_EQ(mf.params().l0, float(kModel.params().l0));
+}
+
 TEST(Rps3Dynamics, SingleFloatAgreesWithDouble) {
   const RPS3Model<float> mf = kModel.cast<float>();
   std::mt19937 rng(53);
