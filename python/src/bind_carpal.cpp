@@ -37,9 +37,9 @@ template <> const cw::CarpalModel<float>& PyCarpal::model<float>() const {
   return mf;
 }
 
-// The float32 twin. CarpalModel::cast<float>() has no Status form and silently returns the
-// default robot when a parameter overflows or underflows in float: the parameters are
-// converted here (an overflow is named, not converted) and create()'s status is kept.
+// The float32 twin. CarpalModel::cast<float>(out) would report only a status; the parameters
+// are converted here so that the message names the one that over- or underflows, and
+// create()'s status is kept.
 cw::LegInertia<float> leg_to_float(const char* name, const cw::LegInertia<double>& a, std::string& why) {
   cw::LegInertia<float> o;
   o.mass = pardyn_py::to_float(name, a.mass, why);

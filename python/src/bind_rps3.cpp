@@ -37,9 +37,9 @@ template <> const rp::RPS3Model<float>& PyRPS3::model<float>() const {
   return mf;
 }
 
-// The float32 twin. RPS3Model::cast<float>() has no Status form and silently returns the
-// default robot when a parameter overflows or underflows in float: the parameters are
-// converted here (an overflow is named, not converted) and create()'s status is kept.
+// The float32 twin. RPS3Model::cast<float>(out) would report only a status; the parameters
+// are converted here so that the message names the one that over- or underflows, and
+// create()'s status is kept.
 void make_twin(PyRPS3& d) {
   const auto& p = d.md.params();
   std::string why;
