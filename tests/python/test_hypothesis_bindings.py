@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import pardyn
+from strategies import parts, same
 
 # Every method of pardyn.Delta that takes states, with its positional state arguments.
 DELTA_METHODS = {
@@ -58,21 +59,6 @@ def sentinel():
 
 
 SENTINEL = sentinel()
-
-
-def parts(out):
-    """The arrays of a result: one array, a tuple of arrays or a dict of named arrays."""
-    if isinstance(out, dict):
-        return tuple(out[k] for k in sorted(out))
-    return out if isinstance(out, tuple) else (out,)
-
-
-def same(a, b):
-    if isinstance(a, dict):
-        return isinstance(b, dict) and sorted(a) == sorted(b) and same(parts(a), parts(b))
-    if isinstance(a, tuple):
-        return isinstance(b, tuple) and len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
-    return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
 
 
 def assert_not_corrupted():
