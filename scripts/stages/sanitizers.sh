@@ -10,9 +10,10 @@ cd "$(dirname "$0")/../.."
 JOBS=${JOBS:-$(nproc)}
 BUILD=${PARDYN_ASAN_BUILD:-build-asan}
 
-# Every host test folder; the firmware folder is left out: its programs are cross-compiled
-# for Cortex-M and run under QEMU (no host sanitizer applies), and the main build runs them.
-dirs=$(for d in tests/cpp/*/; do d=${d%/}; d=${d##*/}; [ "$d" = firmware ] || printf '%s;' "$d"; done)
+# Every test folder with sanitized programs. Left out (the main build runs them): firmware/,
+# cross-compiled for Cortex-M and run under QEMU, where no host sanitizer applies, and
+# build_flags/, compile checks of the language flags and the find_package consumer.
+dirs=$(for d in tests/cpp/*/; do d=${d%/}; d=${d##*/}; case $d in firmware|build_flags) ;; *) printf '%s;' "$d" ;; esac; done)
 dirs=${dirs%;}
 
 echo "-- sanitizers: configure $BUILD (ASan + UBSan, -O0 -g1, assertions on; folders: $dirs)"

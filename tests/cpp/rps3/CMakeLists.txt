@@ -8,11 +8,14 @@ endif()
 
 # The kernel rules' compile flags (no exceptions, no RTTI) as C++17 and C++20, with the
 # strict warnings; built with the tests, nothing to run.
-foreach(std 17 20)
-  add_library(rps3_strict_cxx${std} OBJECT rps3_strict_compile.cpp)
-  target_link_libraries(rps3_strict_cxx${std} PRIVATE pardyn::pardyn)
-  set_target_properties(rps3_strict_cxx${std} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-  target_compile_options(rps3_strict_cxx${std} PRIVATE -O0 -fno-exceptions -fno-rtti)  # a flags check: -O0 compiles fast
-  pardyn_strict_flags(rps3_strict_cxx${std})
-  add_dependencies(rps3_kinematics_test rps3_strict_cxx${std})
-endforeach()
+# Not in the sanitizer build: nothing here is sanitized (see tests/cpp/build_flags).
+if(NOT PARDYN_SANITIZE)
+  foreach(std 17 20)
+    add_library(rps3_strict_cxx${std} OBJECT rps3_strict_compile.cpp)
+    target_link_libraries(rps3_strict_cxx${std} PRIVATE pardyn::pardyn)
+    set_target_properties(rps3_strict_cxx${std} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+    target_compile_options(rps3_strict_cxx${std} PRIVATE -O0 -fno-exceptions -fno-rtti)  # a flags check needs no optimiser
+    pardyn_strict_flags(rps3_strict_cxx${std})
+    add_dependencies(rps3_kinematics_test rps3_strict_cxx${std})
+  endforeach()
+endif()
