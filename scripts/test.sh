@@ -15,8 +15,9 @@ bash scripts/install_deps.sh all || exit 1
 lap "install dependencies"
 
 echo "== C++: configure and build (build/)"
+# The benchmarks are not built here (nothing in the suite runs them; scripts/bench.sh does).
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DPARDYN_BUILD_TESTS=ON -DPARDYN_BUILD_BENCHMARKS=ON -DPARDYN_BUILD_EXAMPLES=ON >/dev/null || exit 1
+  -DPARDYN_BUILD_TESTS=ON -DPARDYN_BUILD_BENCHMARKS=OFF -DPARDYN_BUILD_EXAMPLES=ON >/dev/null || exit 1
 cmake --build build -j "$JOBS" || exit 1
 lap "C++ build (build/)"
 

@@ -19,6 +19,17 @@ function(pardyn_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "cpp")
 endfunction()
 
+# pardyn_long_running(<target>...): programs that simulate or sweep for long run some 20x
+# slower at the sanitizer build's -O0; -O1 keeps them to seconds (ASan and UBSan check at any
+# optimisation level). No effect outside the sanitizer build.
+function(pardyn_long_running)
+  if(PARDYN_SANITIZE)
+    foreach(target ${ARGN})
+      target_compile_options(${target} PRIVATE -O1)
+    endforeach()
+  endif()
+endfunction()
+
 # Each robot family (and each cross-cutting concern) keeps its tests in its own folder.
 # PARDYN_TEST_DIRS (a list of folder names) restricts the build to some of them.
 set(PARDYN_TEST_DIRS "" CACHE STRING "Only these tests/cpp folders (empty: all)")

@@ -3,8 +3,9 @@
 # UndefinedBehaviorSanitizer (-fno-sanitize-recover=all: the first finding fails the test),
 # in its own build tree build-asan/. Eigen's own assertions stay on (no NDEBUG), so an
 # out-of-range coefficient access fails too. -O0 -g1: the dual-number Carpal tests compile
-# at least twice as fast as at -O1 under ASan (80 s vs > 150 s of CPU), which dominates the
-# stage. docs/robustness.md, "Sanitizers".
+# at least twice as fast as at -O1 under ASan (80 s vs > 150 s of CPU); the programs that
+# simulate or sweep for long are built at -O1 (pardyn_long_running in tests/CMakeLists.txt),
+# which they run some 20x faster at. docs/robustness.md, "Sanitizers".
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 JOBS=${JOBS:-$(nproc)}
