@@ -2,7 +2,7 @@
 # Instructions per kernel call, counted by valgrind's callgrind (repeatable, unlike time):
 # each kernel runs N1 and N2 times; (I(N2) - I(N1)) / (N2 - N1) removes set-up and
 # start-up costs. Usage: scripts/instructions.sh <program> [kernel ...]
-# e.g. scripts/instructions.sh build/bench/delta_instructions
+# e.g. scripts/instructions.sh build-bench/bench/delta_instructions (scripts/bench.sh builds it)
 set -euo pipefail
 prog=$1; shift
 N1=${N1:-2000}; N2=${N2:-12000}
