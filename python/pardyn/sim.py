@@ -179,14 +179,19 @@ def _number(name, value, minimum=None, integer=False, allow_inf=False, maximum=N
     return v
 
 
+def _real_array(value):
+    """value as a NumPy array if it is an array of real numbers (float, int, bool), else None."""
+    try:
+        a = np.asarray(value)
+    except Exception:  # ragged or otherwise not array-like
+        return None
+    return a if a.dtype.kind in "fiub" else None
+
+
 def _point(name, value):
     """Three finite numbers (a platform point or joint vector) as a float array."""
-    try:
-        v = np.asarray(value)
-        real = v.dtype.kind in "fiub"
-    except Exception:  # ragged or otherwise not array-like
-        real = False
-    if not real:
+    v = _real_array(value)
+    if v is None:
         raise TypeError(f"simulate: {name} must be three numbers, got {value!r}")
     v = v.astype(float)
     if v.shape != (3,) or not np.all(np.isfinite(v)):
@@ -236,12 +241,8 @@ def _reference(path, t_ref):
         raise ValueError("simulate: the reference path must return (x, xd, xdd)")
     arrays = []
     for name, a in zip(("x", "xd", "xdd"), out):
-        try:
-            a = np.asarray(a)
-            ok = a.dtype.kind in "fiub"
-        except Exception:  # ragged or otherwise not array-like
-            ok = False
-        if not ok:
+        a = _real_array(a)
+        if a is None:
             raise TypeError(f"simulate: the reference path's {name} must be an array of real numbers")
         a = np.ascontiguousarray(a, dtype=float)
         if a.shape != (len(t_ref), 3):

@@ -37,31 +37,23 @@ template <> const cw::CarpalModel<float>& PyCarpal::model<float>() const {
   return mf;
 }
 
-// The float32 twin. CarpalModel::cast<float>(out) would report only a status; the parameters
-// are converted here so that the message names the one that over- or underflows, and
-// create()'s status is kept.
-cw::LegInertia<float> leg_to_float(const char* name, const cw::LegInertia<double>& a, std::string& why) {
-  cw::LegInertia<float> o;
-  o.mass = pardyn_py::to_float(name, a.mass, why);
-  o.com = pardyn_py::to_float(name, a.com, why);
-  o.inertia = pardyn_py::to_float(name, a.inertia, why);
-  return o;
-}
+// The float32 twin through the Status overload of cast: a parameter that overflows float is
+// named (and not converted), one that underflows into an invalid robot is reported by cast's
+// status; either way float32 calls then raise.
 void make_twin(PyCarpal& c) {
   const auto& p = c.md.params();
   std::string why;
   using pardyn_py::to_float;
-  cw::CarpalParams<float> q;
-  q.l = to_float("l", p.l, why); q.b = to_float("b", p.b, why); q.psi = to_float("psi", p.psi, why);
-  q.tool_mass = to_float("tool_mass", p.tool_mass, why);
-  q.tool_inertia = to_float("tool_inertia", p.tool_inertia, why);
-  q.tool_com = to_float("tool_com", p.tool_com, why);
-  q.base_leg = leg_to_float("base_leg", p.base_leg, why);
-  q.distal_leg = leg_to_float("distal_leg", p.distal_leg, why);
-  q.node_mass = to_float("node_mass", p.node_mass, why);
-  q.rotor_inertia = to_float("rotor_inertia", p.rotor_inertia, why);
-  q.gravity = to_float("gravity", p.gravity, why);
-  c.twin.problem = pardyn_py::twin_problem(why, why.empty() ? cw::CarpalModel<float>::create(q, c.mf) : Status::NonFiniteInput);
+  to_float("l", p.l, why); to_float("b", p.b, why); to_float("psi", p.psi, why);
+  to_float("tool_mass", p.tool_mass, why); to_float("tool_inertia", p.tool_inertia, why);
+  to_float("tool_com", p.tool_com, why);
+  const auto leg = [&why](const char* name, const cw::LegInertia<double>& a) {
+    to_float(name, a.mass, why); to_float(name, a.com, why); to_float(name, a.inertia, why);
+  };
+  leg("base_leg", p.base_leg); leg("distal_leg", p.distal_leg);
+  to_float("node_mass", p.node_mass, why); to_float("rotor_inertia", p.rotor_inertia, why);
+  to_float("gravity", p.gravity, why);
+  c.twin.problem = pardyn_py::twin_problem(why, why.empty() ? c.md.cast<float>(c.mf) : Status::NonFiniteInput);
 }
 
 [[noreturn]] void bad_param(const std::string& name, const std::string& why) {

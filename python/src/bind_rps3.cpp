@@ -37,20 +37,18 @@ template <> const rp::RPS3Model<float>& PyRPS3::model<float>() const {
   return mf;
 }
 
-// The float32 twin. RPS3Model::cast<float>(out) would report only a status; the parameters
-// are converted here so that the message names the one that over- or underflows, and
-// create()'s status is kept.
+// The float32 twin through the Status overload of cast: a parameter that overflows float is
+// named (and not converted), one that underflows into an invalid robot is reported by cast's
+// status; either way float32 calls then raise.
 void make_twin(PyRPS3& d) {
   const auto& p = d.md.params();
   std::string why;
   using pardyn_py::to_float;
-  rp::RPS3Params<float> q;
-  q.l0 = to_float("l0", p.l0, why); q.r = to_float("r", p.r, why); q.h = to_float("h", p.h, why);
-  q.lambda0 = to_float("lambda0", p.lambda0, why); q.l1 = to_float("l1", p.l1, why); q.l2 = to_float("l2", p.l2, why);
-  q.c1 = to_float("c1", p.c1, why); q.c2 = to_float("c2", p.c2, why); q.m1 = to_float("m1", p.m1, why);
-  q.m2 = to_float("m2", p.m2, why); q.mp = to_float("mp", p.mp, why); q.J1 = to_float("J1", p.J1, why);
-  q.J2 = to_float("J2", p.J2, why); q.Jp = to_float("Jp", p.Jp, why); q.g0 = to_float("g", p.g0, why);
-  d.twin.problem = pardyn_py::twin_problem(why, why.empty() ? rp::RPS3Model<float>::create(q, d.mf) : Status::NonFiniteInput);
+  to_float("l0", p.l0, why); to_float("r", p.r, why); to_float("h", p.h, why); to_float("lambda0", p.lambda0, why);
+  to_float("l1", p.l1, why); to_float("l2", p.l2, why); to_float("c1", p.c1, why); to_float("c2", p.c2, why);
+  to_float("m1", p.m1, why); to_float("m2", p.m2, why); to_float("mp", p.mp, why); to_float("J1", p.J1, why);
+  to_float("J2", p.J2, why); to_float("Jp", p.Jp, why); to_float("g", p.g0, why);
+  d.twin.problem = pardyn_py::twin_problem(why, why.empty() ? d.md.cast<float>(d.mf) : Status::NonFiniteInput);
 }
 
 double number(const char* name, const py::handle& o) {

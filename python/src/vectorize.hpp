@@ -176,8 +176,9 @@ py::object vectorize(const char* fn, const std::array<Input, K>& inputs, const s
 // The float32 twin of a robot. A parameter valid in double can overflow float (a mass of
 // 1e39 becomes inf) or underflow to an invalid 0 (r = 1e-50):
 // the model's silent cast<float>() would then compute another robot (the default one). The
-// bindings build the twin through float_twin() and keep `problem` instead; model<float>()
-// raises it at the first float32 call, float64 calls are unaffected.
+// bindings build the twin with the Status cast(out) and keep `problem` (to_float names an
+// overflowing parameter, twin_problem the outcome); model<float>() raises it at the first
+// float32 call, float64 calls are unaffected.
 struct FloatTwin {
   std::string problem;  // empty: the float32 model is the same robot
   void check(const char* family) const {

@@ -48,7 +48,6 @@ struct SampledReference {
     long k = 0;
     if (!(pos < S(count))) k = count - 1;  // also an overflowing quotient
     else if (pos > S(0)) k = static_cast<long>(floor(pos));
-    if (k >= count) k = count - 1;
     for (int j = 0; j < N; ++j) {
       out.q(j) = q[k * N + j];
       out.qd(j) = qd ? qd[k * N + j] : S(0);
