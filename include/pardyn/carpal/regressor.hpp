@@ -32,6 +32,8 @@ constexpr int kParams = kFrictionBegin + 9;                       // 46
 
 enum class LegParam : int { Jb = 0, mcb = 1, mn = 2, md = 3, mcd = 4, Jda = 5, Jdu = 6, Jdn = 7, Ir = 8 };
 constexpr int leg_param(int leg, LegParam k) noexcept { return kLegParams * leg + static_cast<int>(k); }
+// Bits of parameter k of all three legs.
+constexpr ParameterMask leg_bits(LegParam k) noexcept { return pardyn::detail::leg_bits<kLegParams>(static_cast<int>(k)); }
 
 template <class S> using ParameterVector = Eigen::Matrix<S, kParams, 1>;
 template <class S> using Regressor = Eigen::Matrix<S, 3, kParams>;
@@ -96,24 +98,10 @@ void parameters(const CarpalModel<S>& m, ParameterVector<S>& pi) noexcept {
 template <class S>
 Status from_parameters(const ParameterVector<S>& pi, const CarpalModel<S>& base, CarpalModel<S>& out,
                        ParameterMask* unmapped = nullptr, const S& leg_tolerance = S(0)) noexcept {
-  if (unmapped) *unmapped = 0;
-  if (!pardyn::detail::all_finite(pi)) {
-    if (unmapped)
-      for (int k = 0; k < kParams; ++k)
-        if (!pardyn::detail::is_finite(pi(k))) *unmapped |= parameter_bit(k);
-    return Status::NonFiniteInput;
-  }
-  auto leg_bits = [](LegParam kind) {
-    return parameter_bit(leg_param(0, kind)) | parameter_bit(leg_param(1, kind)) | parameter_bit(leg_param(2, kind));
-  };
+  if (!pardyn::detail::finite_parameters(pi, unmapped)) return Status::NonFiniteInput;
   ParameterMask bad = pardyn::detail::nonzero_friction<S>(pi, kFrictionBegin);
   S v[kLegParams];
-  for (int k = 0; k < kLegParams; ++k) {
-    const LegParam kind = static_cast<LegParam>(k);
-    if (!pardyn::detail::common_value(pi(leg_param(0, kind)), pi(leg_param(1, kind)), pi(leg_param(2, kind)),
-                                      leg_tolerance, v[k]))
-      bad |= leg_bits(kind);
-  }
+  bad |= pardyn::detail::common_leg_values(pi, leg_tolerance, v);
   CarpalParams<S> q = base.params();
   ParameterVector<S> own;
   parameters(base, own);

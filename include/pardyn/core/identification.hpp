@@ -1,7 +1,7 @@
 #pragma once
 // Pieces every family's dynamic regressor shares (docs/identification.md): the bit mask that
 // names the parameters from_parameters() cannot map onto a model, the actuators' friction
-// columns, and the "unchanged" test that makes from_parameters(parameters(m), m) exact.
+// columns, the per-leg helpers of from_parameters() and the "unchanged" test that makes from_parameters(parameters(m), m) exact.
 #include <cstdint>
 
 #include "pardyn/core/math.hpp"
@@ -53,6 +53,34 @@ bool common_value(const S& a, const S& b, const S& c, const S& rel_tol, S& out) 
   const bool close = abs_value(a - b) <= tol && abs_value(b - c) <= tol && abs_value(a - c) <= tol;
   out = (a + b + c) / S(3);
   return close && is_finite(out);
+}
+
+// Bits of per-leg parameter `kind` of all three legs, for the layout every family's
+// standard vector uses: leg i's parameters at LegParams * i + kind.
+template <int LegParams> constexpr ParameterMask leg_bits(int kind) noexcept {
+  return parameter_bit(kind) | parameter_bit(LegParams + kind) | parameter_bit(2 * LegParams + kind);
+}
+
+// The first test of every from_parameters(): true for a finite vector; otherwise false with
+// the bits of the non-finite entries in *unmapped. *unmapped is cleared either way.
+template <class S, int P>
+bool finite_parameters(const Eigen::Matrix<S, P, 1>& pi, ParameterMask* unmapped) noexcept {
+  if (unmapped) *unmapped = 0;
+  if (all_finite(pi)) return true;
+  if (unmapped)
+    for (int k = 0; k < P; ++k)
+      if (!is_finite(pi(k))) *unmapped |= parameter_bit(k);
+  return false;
+}
+
+// The symmetric model's value v[kind] of each per-leg parameter (common_value over the three
+// legs); returns the bits of the kinds whose legs differ.
+template <int LegParams, class S, int P>
+ParameterMask common_leg_values(const Eigen::Matrix<S, P, 1>& pi, const S& rel_tol, S (&v)[LegParams]) noexcept {
+  ParameterMask bad = 0;
+  for (int k = 0; k < LegParams; ++k)
+    if (!common_value(pi(k), pi(LegParams + k), pi(2 * LegParams + k), rel_tol, v[k])) bad |= leg_bits<LegParams>(k);
+  return bad;
 }
 
 }  // namespace detail

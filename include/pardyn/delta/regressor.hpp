@@ -32,6 +32,8 @@ constexpr int kParams = kFrictionBegin + 9;                 // 25
 
 enum class LegParam : int { J1 = 0, m1c1 = 1, Im = 2, mE = 3, m2 = 4 };
 constexpr int leg_param(int leg, LegParam k) noexcept { return kLegParams * leg + static_cast<int>(k); }
+// Bits of parameter k of all three legs.
+constexpr ParameterMask leg_bits(LegParam k) noexcept { return pardyn::detail::leg_bits<kLegParams>(static_cast<int>(k)); }
 
 template <class S> using ParameterVector = Eigen::Matrix<S, kParams, 1>;
 template <class S> using Regressor = Eigen::Matrix<S, 3, kParams>;
@@ -84,24 +86,10 @@ void parameters(const DeltaModel<S>& m, ParameterVector<S>& pi) noexcept {
 template <class S>
 Status from_parameters(const ParameterVector<S>& pi, const DeltaModel<S>& base, DeltaModel<S>& out,
                        ParameterMask* unmapped = nullptr, const S& leg_tolerance = S(0)) noexcept {
-  if (unmapped) *unmapped = 0;
-  if (!pardyn::detail::all_finite(pi)) {
-    if (unmapped)
-      for (int k = 0; k < kParams; ++k)
-        if (!pardyn::detail::is_finite(pi(k))) *unmapped |= parameter_bit(k);
-    return Status::NonFiniteInput;
-  }
+  if (!pardyn::detail::finite_parameters(pi, unmapped)) return Status::NonFiniteInput;
   ParameterMask bad = pardyn::detail::nonzero_friction<S>(pi, kFrictionBegin);
   S v[kLegParams];
-  for (int k = 0; k < kLegParams; ++k) {
-    const LegParam kind = static_cast<LegParam>(k);
-    const bool same = pardyn::detail::common_value(pi(leg_param(0, kind)), pi(leg_param(1, kind)),
-                                                   pi(leg_param(2, kind)), leg_tolerance, v[k]);
-    if (!same) bad |= parameter_bit(leg_param(0, kind)) | parameter_bit(leg_param(1, kind)) | parameter_bit(leg_param(2, kind));
-  }
-  auto leg_bits = [](LegParam kind) {
-    return parameter_bit(leg_param(0, kind)) | parameter_bit(leg_param(1, kind)) | parameter_bit(leg_param(2, kind));
-  };
+  bad |= pardyn::detail::common_leg_values(pi, leg_tolerance, v);
   DeltaParams<S> q = base.params();
   const S J1 = v[0], mc = v[1];
   // c1 and I1 with the base's m1 (m1 itself is not in the torques).
