@@ -257,13 +257,6 @@ void fill_regressor(const CarpalModel<S>& m, const CarpalMotion<S>& mo, Regresso
   pardyn::detail::friction_columns(mo.thetad, kFrictionBegin, Y);
 }
 
-template <class S>
-Status finite_or_zero_regressor(Regressor<S>& Y) noexcept {
-  if (pardyn::detail::all_finite(Y)) return Status::Ok;
-  Y.setZero();
-  return Status::NonFiniteInput;
-}
-
 }  // namespace detail
 
 // Y at a tool-space state x = (alpha, beta, p_d) and its rates: the statuses of
@@ -276,7 +269,7 @@ Status regressor(const CarpalModel<S>& m, const In3<S>& x, const In3<S>& xd, con
   const Status st = motion_from_tool(m, x, xd, xdd, mo, opt.tol);
   if (!ok(st)) return st;
   detail::fill_regressor(m, mo, Y);
-  return detail::finite_or_zero_regressor(Y);
+  return pardyn::detail::finite_or_zero(Y);
 }
 
 // Y at a joint state: forward kinematics + factorize and the statuses of inverse_dynamics_joint.
@@ -294,7 +287,7 @@ Status regressor_joint(const CarpalModel<S>& m, const In3<S>& theta, const In3<S
   normal_acceleration(mo.pose, mo.sd, thetad, thetadd, mo.sdd);
   plate_motion(mo);
   detail::fill_regressor(m, mo, Y);
-  return detail::finite_or_zero_regressor(Y);
+  return pardyn::detail::finite_or_zero(Y);
 }
 
 template <class S>

@@ -149,13 +149,6 @@ PARDYN_INLINE void fill_regressor(const DeltaModel<S>& m, const LegPose<S> (&leg
   pardyn::detail::friction_columns(thetad, kFrictionBegin, Y);
 }
 
-template <class S>
-PARDYN_INLINE Status finite_or_zero_regressor(Regressor<S>& Y) noexcept {
-  if (pardyn::detail::all_finite(Y)) return Status::Ok;
-  Y.setZero();
-  return Status::NonFiniteInput;
-}
-
 }  // namespace detail
 
 // Y at a platform state (p, pd, pdd): the statuses, their order and the tolerances of
@@ -191,7 +184,7 @@ Status regressor(const DeltaModel<S>& m, const In3<S>& p, const In3<S>& pd, cons
   }
   const Vec3<S> w[3] = {c0 * (legs[0].lever * inv_det), c1 * (legs[1].lever * inv_det), c2 * (legs[2].lever * inv_det)};
   detail::fill_regressor(m, legs, w, thetad, thetadd, Vec3<S>(pdd), opt.forearm, Y);
-  return detail::finite_or_zero_regressor(Y);
+  return pardyn::detail::finite_or_zero(Y);
 }
 
 // Y at a joint state (theta, thetad, thetadd): forward kinematics and the statuses of
@@ -210,7 +203,7 @@ Status regressor_joint(const DeltaModel<S>& m, const In3<S>& theta, const In3<S>
   Vec3<S> w[3];
   for (int i = 0; i < 3; ++i) w[i] = pose.rods_inv.row(i).transpose() * pose.legs[i].lever;
   detail::fill_regressor(m, pose.legs, w, Vec3<S>(thetad), Vec3<S>(thetadd), pdd, opt.forearm, Y);
-  return detail::finite_or_zero_regressor(Y);
+  return pardyn::detail::finite_or_zero(Y);
 }
 
 // The family's identification entry points under one name, for generic code (bindings,

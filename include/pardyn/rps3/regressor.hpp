@@ -194,13 +194,6 @@ void fill_regressor(const RPS3Model<S>& m, const RPS3Motion<S>& mo, Actuation a,
   pardyn::detail::friction_columns(joint_rates(mo, a), kFrictionBegin, Y);
 }
 
-template <class S>
-Status finite_or_zero_regressor(Regressor<S>& Y) noexcept {
-  if (pardyn::detail::all_finite(Y)) return Status::Ok;
-  Y.setZero();
-  return Status::NonFiniteInput;
-}
-
 }  // namespace detail
 
 // Y at a task state (x, xd, xdd), x = (z, alpha1, alpha2), for scheme `a`: the statuses of
@@ -214,7 +207,7 @@ Status regressor(const RPS3Model<S>& m, Actuation a, const In3<S>& x, const In3<
   if (ok(st)) st = actuation_status(mo.pose, a);
   if (!ok(st)) return st;
   detail::fill_regressor(m, mo, a, Y);
-  return detail::finite_or_zero_regressor(Y);
+  return pardyn::detail::finite_or_zero(Y);
 }
 
 // Y at a joint state (q, qd, qdd) of scheme `a`: forward kinematics from start_pose(opt) (set
@@ -234,7 +227,7 @@ Status regressor_joint(const RPS3Model<S>& m, Actuation a, const In3<S>& q, cons
   if (ok(st)) st = platform_motion(m, xd, Vec3<S>(Jinv * (qdd - joint_accelerations(mo, a))), mo);
   if (!ok(st)) return st;
   detail::fill_regressor(m, mo, a, Y);
-  return detail::finite_or_zero_regressor(Y);
+  return pardyn::detail::finite_or_zero(Y);
 }
 
 // The identification entry points of one actuation scheme under the names generic code
