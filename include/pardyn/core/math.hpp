@@ -12,6 +12,12 @@
 #else
 #define PARDYN_INLINE inline
 #endif
+// A rare recovery path kept out of line, so that the hot path it guards stays small.
+#if defined(__GNUC__) || defined(__clang__)
+#define PARDYN_COLD inline __attribute__((noinline, cold))
+#else
+#define PARDYN_COLD inline
+#endif
 
 namespace pardyn {
 

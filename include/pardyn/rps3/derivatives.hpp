@@ -42,7 +42,7 @@ struct ScalarRebind<rps3::RPS3Traits<S, A>, T> {
     out.method = o.method;
     out.tol.min_constraint = T(o.tol.min_constraint);
     out.tol.min_actuation = T(o.tol.min_actuation);
-    out.tol.min_leg_length = T(o.tol.min_leg_length);
+    out.tol.min_leg_ratio = T(o.tol.min_leg_ratio);
     out.tol.min_pivot_ratio = T(o.tol.min_pivot_ratio);
     out.use_seed = o.use_seed;
     out.seed = o.seed.template cast<T>();

@@ -155,7 +155,8 @@ Status invert_jacobian(const Mat3<S>& J, const S& r, const S& min_measure, Mat3<
 
 // Inverse kinematics: full pose, leg lengths and angles from the task coordinates.
 // Unreachable when the tilt has no parasitic solution, a leg is shorter than
-// tol.min_leg_length, or a spherical joint is not above its base pivot.
+// tol.min_leg_ratio times the base circumradius l0, or a spherical joint is not above its
+// base pivot.
 template <class S>
 Status inverse_kinematics(const RPS3Model<S>& m, const Vec3<S>& x, RPS3Pose<S>& pose,
                           const Tolerances<S>& tol = {}) noexcept {
@@ -177,13 +178,15 @@ Status inverse_kinematics(const RPS3Model<S>& m, const Vec3<S>& x, RPS3Pose<S>& 
     if (!(vertical > S(0))) { detail::zero_pose(pose); return Status::Unreachable; }
     // The leg in units of its larger component: squares of lengths in metres overflowed
     // above ~1e154 m (1e19 m in float) and underflowed to a zero rho (a NaN direction once
-    // min_leg_length <= 0) below ~1e-154 m. n is in [1, sqrt 2].
+    // min_leg_ratio <= 0) below ~1e-154 m. n is in [1, sqrt 2].
     // (Divisions: 1 / big overflows for a denormal big.)
     const S ar = pardyn::detail::abs_value(radial), big = ar > vertical ? ar : vertical;
     const S ru = radial / big, vu = vertical / big, n = sqrt(ru * ru + vu * vu);
     leg.rho = big * n;
     // A height far beyond the robot's size overflows the leg length: no leg reaches that far.
-    if (!(leg.rho >= tol.min_leg_length) || !pardyn::detail::is_finite(leg.rho)) {
+    // The shortest leg is in the robot's units (a tolerance in metres made every pose of a
+    // robot below 1e-6 m unreachable).
+    if (!(leg.rho >= tol.min_leg_ratio * m.params().l0) || !pardyn::detail::is_finite(leg.rho)) {
       detail::zero_pose(pose);
       return Status::Unreachable;
     }

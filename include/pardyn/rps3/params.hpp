@@ -79,7 +79,7 @@ template <class S>
 struct Tolerances {
   S min_constraint = S(1e-6);  // scaled det of the leg-plane constraint matrix (parasitic map)
   S min_actuation = S(1e-6);   // scaled det of the chosen scheme's Jacobian (parallel singularity)
-  S min_leg_length = S(1e-6);  // |A1_i A3_i| below this [m] is unreachable
+  S min_leg_ratio = S(1e-6);   // |A1_i A3_i| / l0 below this is unreachable (in the robot's units)
   S min_pivot_ratio = S(1e-10);  // of the Lagrange multiplier system (9 x 9 LU)
 };
 

@@ -23,7 +23,8 @@ M3 well_conditioned() {
 }
 
 // inverse3: exact and near-singular matrices are refused, NaN/inf anywhere is refused,
-// huge and tiny scales are handled scale-free (the measure ignores column scaling).
+// huge and tiny scales are handled scale-free (the measure ignores column scaling, and
+// entries whose cubes overflow or underflow are rescaled).
 TEST(CoreEdge, Inverse3RefusesSingularNonFiniteAndOverflow) {
   M3 inv;
   double measure;
@@ -47,9 +48,41 @@ TEST(CoreEdge, Inverse3RefusesSingularNonFiniteAndOverflow) {
     ASSERT_EQ(detail::inverse3(A, 1e-6, inv, measure), Status::Ok) << s;
     EXPECT_TRUE((A * inv - M3::Identity()).cwiseAbs().maxCoeff() < 1e-12) << s;
   }
-  M3 H = well_conditioned() * 1e120;  // det ~ 1e360 overflows
-  EXPECT_EQ(detail::inverse3(H, 1e-6, inv, measure), Status::Singular);
+  // Entries whose determinant and column norms leave the range (det ~ 1e360, 1e-930) while
+  // the inverse exists: formed from the columns scaled to a largest entry of 1 (issue 17),
+  // the measure unchanged.
+  double ref_measure;
+  ASSERT_EQ(detail::inverse3(well_conditioned(), 1e-6, inv, ref_measure), Status::Ok);
+  for (double s : {1e120, 1e-120, 1e300, 1e-300}) {
+    const M3 H = well_conditioned() * s;
+    ASSERT_EQ(detail::inverse3(H, 1e-6, inv, measure), Status::Ok) << s;
+    EXPECT_LT((H * inv - M3::Identity()).cwiseAbs().maxCoeff(), 1e-12) << s;
+    EXPECT_NEAR(measure, ref_measure, 1e-14) << s;
+  }
+  // An inverse beyond the range is still refused, and so is a rank-2 matrix of huge entries.
+  const M3 T = well_conditioned() * 1e-310;  // inverse ~ 1e310
+  EXPECT_EQ(detail::inverse3(T, 1e-6, inv, measure), Status::Singular);
   EXPECT_TRUE(all_zero(inv));
+  M3 R = S * 1e200;
+  EXPECT_EQ(detail::inverse3(R, 1e-6, inv, measure), Status::Singular);
+  EXPECT_TRUE(all_zero(inv));
+  // Float: a matrix of lengths ~1e13 m (det ~ 1e39 overflows float) and ~1e-15 m (det
+  // underflows to zero).
+  for (float s : {1e13f, 1e19f, 1e35f, 1e-15f, 1e-30f}) {
+    const Mat3<float> F = well_conditioned().cast<float>() * s;
+    Mat3<float> finv;
+    float fmeasure;
+    ASSERT_EQ(detail::inverse3(F, 1e-6f, finv, fmeasure), Status::Ok) << s;
+    EXPECT_LT((F * finv - Mat3<float>::Identity()).cwiseAbs().maxCoeff(), 1e-5f) << s;
+    EXPECT_NEAR(fmeasure, float(ref_measure), 1e-5f) << s;
+    // Columns of different units (the Carpal's G_s: two of lengths, one of ones).
+    Mat3<float> G = well_conditioned().cast<float>();
+    G.col(0) *= s;
+    G.col(1) *= s;
+    ASSERT_EQ(detail::inverse3(G, 1e-6f, finv, fmeasure), Status::Ok) << s;
+    EXPECT_LT((G * finv - Mat3<float>::Identity()).cwiseAbs().maxCoeff(), 1e-5f) << s;
+    EXPECT_NEAR(fmeasure, float(ref_measure), 1e-5f) << s;
+  }
   // NaN threshold: refused, not waved through.
   EXPECT_EQ(detail::inverse3(well_conditioned(), kNaN, inv, measure), Status::Singular);
 }

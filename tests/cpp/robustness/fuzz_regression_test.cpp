@@ -259,8 +259,10 @@ TEST(FuzzRegression, CarpalPositionKernelsAreScaleFree) {
 // Issue 17's audit of the 3-RPS: the leg length rho = sqrt(radial^2 + vertical^2) was formed
 // in metres, so a robot above ~1e154 m (1e19 m in float) was Unreachable everywhere and one
 // below ~1e-154 m lost every digit of rho (a zero rho, hence a NaN leg direction, once
-// min_leg_length <= 0). IK now forms each leg in units of its larger component: a robot
-// scaled by any factor gives the scaled legs and the same directions.
+// min_leg_length <= 0), and the shortest leg allowed was 1e-6 m whatever the robot's size.
+// IK now forms each leg in units of its larger component and compares it with
+// min_leg_ratio * l0: a robot scaled by any factor gives the scaled legs and the same
+// directions, at the default tolerances.
 template <class S>
 void expect_rps3_ik_scale_free(double scale, double tol) {
   rps3::RPS3Params<S> q = rps3::staicu_example<S>();
@@ -271,8 +273,7 @@ void expect_rps3_ik_scale_free(double scale, double tol) {
   rps3::RPS3Model<S> m;
   ASSERT_EQ(rps3::RPS3Model<S>::create(q, m), Status::Ok) << scale;
   rps3::RPS3Model<double> unit;
-  rps3::Tolerances<S> tol_s;
-  tol_s.min_leg_length = S(0);
+  const rps3::Tolerances<S> tol_s;  // the defaults: the shortest leg is in units of l0 (issue 17)
   for (const Vec3<double>& x : {Vec3<double>(1.2, 0.05, -0.03), Vec3<double>(1.0, -0.2, 0.1), Vec3<double>(1.4, 0.3, 0.25)}) {
     rps3::RPS3Pose<S> pose;
     ASSERT_EQ(rps3::inverse_kinematics(m, Vec3<S>(S(x(0) * scale), S(x(1)), S(x(2))), pose, tol_s), Status::Ok) << scale;
@@ -291,7 +292,7 @@ TEST(FuzzRegression, Rps3InverseKinematicsIsScaleFree) {
   for (double s : {1e-300, 1e-160, 1.0, 1e160, 1e300}) expect_rps3_ik_scale_free<double>(s, 1e-13);
 }
 
-// A leg of denormal length right above its pivot with min_leg_length = 0: rho underflowed
+// A leg of denormal length right above its pivot with min_leg_ratio = 0: rho underflowed
 // to 0 and IK returned Ok with a NaN leg direction (0 / 0). Now rho = 1e-320 exactly.
 TEST(FuzzRegression, Rps3DenormalLegIsFiniteOrRefused) {
   rps3::RPS3Params<double> q = rps3::staicu_example<double>();
@@ -300,7 +301,7 @@ TEST(FuzzRegression, Rps3DenormalLegIsFiniteOrRefused) {
   rps3::RPS3Model<double> m;
   ASSERT_EQ(rps3::RPS3Model<double>::create(q, m), Status::Ok);
   rps3::Tolerances<double> tol;
-  tol.min_leg_length = 0;
+  tol.min_leg_ratio = 0;
   rps3::RPS3Pose<double> pose;
   const Status st = rps3::inverse_kinematics(m, Vec3<double>(1e-320, 0, 0), pose, tol);
   ASSERT_EQ(st, Status::Ok);

@@ -14,8 +14,9 @@ using namespace pardyn;
 // Open note of issue 17: the Carpal constraint measure formed 1 / (l * l), which overflows in
 // float for l above ~1.8e19 m: inv_l2 = 0, det H = 0, and factorize called every pose of such a
 // robot Singular through this measure. In units of l it is scale-free: the same at 0.07 m and
-// 1e35 m. (Such a float robot is still Singular at factorize's parallel test: det G_s, a cube of
-// lengths, overflows in detail::inverse3; the open note of docs/robustness.md.)
+// 1e35 m. Above ~1e13 m, det G_s (a cube of lengths) overflowed float in detail::inverse3 and
+// factorize refused every pose at its parallel test; inverse3 now rescales (issue 17), and
+// factorize succeeds at every size.
 TEST(FuzzRegression, CarpalConstraintMeasureIsScaleFreeInFloat) {
   const Vec3<float> th(2.0f, 2.1f, 1.9f);
   carpal::CarpalModel<float> unit;
@@ -32,10 +33,7 @@ TEST(FuzzRegression, CarpalConstraintMeasureIsScaleFreeInFloat) {
     ASSERT_EQ(carpal::CarpalModel<float>::create(q, m), Status::Ok) << size;
     carpal::CarpalPose<float> pose;
     ASSERT_EQ(carpal::forward_kinematics(m, th, pose), Status::Ok) << size;
-    const Status st = carpal::factorize(m, pose);
-    if (size < 1e12) {
-      EXPECT_EQ(st, Status::Ok) << size;
-    }
+    EXPECT_EQ(carpal::factorize(m, pose), Status::Ok) << size;
     EXPECT_NEAR(pose.constraint_measure, ref, 1e-4f * ref) << size;
   }
 }
