@@ -224,7 +224,11 @@ class Robot:
     def parameters(self, **options: Any) -> "NDArray[Any]":
         """The standard parameters pi (P,) of this robot (every leg alike, friction zero):
         robot.inverse_dynamics(...) == robot.regressor(...) @ pi."""
-        return self._c.identification(self._ident_options("parameters", options))[2]
+        values = self._c.identification(self._ident_options("parameters", options))[2]
+        if values is None:
+            raise ValueError(f"{type(self).__name__}.parameters: the standard parameters of this robot "
+                             "overflow double (products such as m c^2 of its masses and lengths)")
+        return values
 
     def with_parameters(self, pi: "ArrayLike", **options: Any) -> "Robot":
         """A robot carrying the standard parameters pi; ValueError naming the parameters that

@@ -807,6 +807,7 @@ class PayloadEstimator:
                              f"({rls['initial_variance']}), got {rls['max_variance']}")
         self._unknowns = unknowns
         self._names = list(names[begin:begin + k])
+        robot.parameters(**self._options)  # the known robot's parameters: ValueError where they overflow
         self._c = robot._c.payload_estimator(self._options, k, rls["forgetting"], rls["initial_variance"],
                                              rls["max_variance"])
         if known is not None:

@@ -296,10 +296,15 @@ void bind_identification(Cls& c, Make make_twin) {
         names.append(I::parameter_name(i));
         units.append(I::parameter_unit(i));
       }
+      // values: None where the robot's standard parameters overflow double (products such as
+      // m c^2 of valid masses and lengths); parameters() names that.
       Eigen::Matrix<double, I::kParams, 1> pi;
-      I::parameters(r.md, pi);
-      py::array_t<double> values(I::kParams);
-      for (int i = 0; i < I::kParams; ++i) values.mutable_at(i) = pi(i);
+      py::object values = py::none();
+      if (pardyn::ok(I::parameters(r.md, pi))) {
+        py::array_t<double> v(I::kParams);
+        for (int i = 0; i < I::kParams; ++i) v.mutable_at(i) = pi(i);
+        values = v;
+      }
       return py::make_tuple(names, units, values, I::kPlatformBegin, I::kPlatformParams, I::kFrictionBegin);
     });
   }, "options"_a = py::dict(), "(names, units, values, platform_begin, platform_count, friction_begin).");

@@ -65,7 +65,7 @@ constexpr int kTensorRow[6] = {0, 0, 0, 1, 1, 2}, kTensorCol[6] = {0, 1, 2, 1, 2
 }  // namespace detail
 
 template <class S>
-void parameters(const CarpalModel<S>& m, ParameterVector<S>& pi) noexcept {
+Status parameters(const CarpalModel<S>& m, ParameterVector<S>& pi) noexcept {
   const auto& q = m.params();
   pi.setZero();
   const LegInertia<S>&B = q.base_leg, &D = q.distal_leg;
@@ -86,6 +86,7 @@ void parameters(const CarpalModel<S>& m, ParameterVector<S>& pi) noexcept {
   pi(kPlatformBegin) = mt;
   for (int k = 0; k < 3; ++k) pi(kPlatformBegin + 1 + k) = mt * c(k);
   for (int k = 0; k < 6; ++k) pi(kPlatformBegin + 4 + k) = Io(detail::kTensorRow[k], detail::kTensorCol[k]);
+  return pardyn::detail::finite_parameters_or_zero(pi);
 }
 
 // The model of a parameter vector where it maps onto one: equal legs (within leg_tolerance,
@@ -307,7 +308,7 @@ struct IdentificationTraits {
                                 Regressor<S>& Y, const Options& opt) noexcept {
     return carpal::regressor_joint(m, q, qd, qdd, Y, opt);
   }
-  static void parameters(const Model& m, ParameterVector<S>& pi) noexcept { carpal::parameters(m, pi); }
+  static Status parameters(const Model& m, ParameterVector<S>& pi) noexcept { return carpal::parameters(m, pi); }
   static Status from_parameters(const ParameterVector<S>& pi, const Model& base, Model& out,
                                 ParameterMask* unmapped = nullptr) noexcept {
     return carpal::from_parameters(pi, base, out, unmapped);

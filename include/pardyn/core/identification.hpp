@@ -73,6 +73,16 @@ bool finite_parameters(const Eigen::Matrix<S, P, 1>& pi, ParameterMask* unmapped
   return false;
 }
 
+// The end of every parameters(): a valid model's parameters are products of its values
+// (m c, I + m c^2, ...), which can overflow where the values do not; such a vector is zeroed
+// and NonFiniteInput.
+template <class S, int P>
+Status finite_parameters_or_zero(Eigen::Matrix<S, P, 1>& pi) noexcept {
+  if (all_finite(pi)) return Status::Ok;
+  pi.setZero();
+  return Status::NonFiniteInput;
+}
+
 // The symmetric model's value v[kind] of each per-leg parameter (common_value over the three
 // legs); returns the bits of the kinds whose legs differ.
 template <int LegParams, class S, int P>

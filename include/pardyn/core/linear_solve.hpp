@@ -21,8 +21,12 @@ namespace detail {
 // of lengths and one of ones), and scaled back: A^-1 = diag(1/m) U^-1. The measure is
 // unchanged by column scaling. The well-scaled case, the hot path, is untouched.
 template <class S>
+PARDYN_COLD Status inverse3_rescaled(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det) noexcept;
+
+// The cofactor inverse; Rescale: on a refusal that the cubes' range explains, the retry below.
+template <bool Rescale, class S>
 PARDYN_INLINE Status inverse3_cofactors(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det,
-                                        S& norms, S& det) noexcept {
+                                        S norms) noexcept {
   // Rows of the inverse are the cross products of column pairs, divided by det(A).
   const S a0 = A(0, 0), a1 = A(1, 0), a2 = A(2, 0), b0 = A(0, 1), b1 = A(1, 1), b2 = A(2, 1), c0 = A(0, 2),
           c1 = A(1, 2), c2 = A(2, 2);
@@ -30,23 +34,30 @@ PARDYN_INLINE Status inverse3_cofactors(const Mat3<S>& A, const S& min_scaled_de
   cof << b1 * c2 - b2 * c1, c1 * a2 - c2 * a1, a1 * b2 - a2 * b1,  //
       b2 * c0 - b0 * c2, c2 * a0 - c0 * a2, a2 * b0 - a0 * b2,     //
       b0 * c1 - b1 * c0, c0 * a1 - c1 * a0, a0 * b1 - a1 * b0;
-  det = a0 * cof(0, 0) + a1 * cof(1, 0) + a2 * cof(2, 0);
+  const S det = a0 * cof(0, 0) + a1 * cof(1, 0) + a2 * cof(2, 0);
   if (!(norms >= S(0))) norms = A.col(0).norm() * A.col(1).norm() * A.col(2).norm();
   scaled_det = norms > S(0) ? det / norms : S(0);
   if (!(abs_value(scaled_det) >= min_scaled_det) || !(abs_value(det) > S(0))) {
+    // Refused by the measure with every quantity in range: a (near-)singular matrix. Otherwise
+    // det or the norms left the range (not finite, det flushed to zero): rescale.
+    if constexpr (Rescale) {
+      if (!(is_finite(det) && is_finite(norms) && norms > S(0) && abs_value(det) > S(0)))
+        return inverse3_rescaled(A, min_scaled_det, inv, scaled_det);
+    }
     inv.setZero();
     return Status::Singular;
   }
   inv = cof.transpose() * (S(1) / det);  // rows of the inverse are the cofactor columns / det
   // A tiny determinant of tiny columns passes the scale-free test but 1/det overflows.
   if (!all_finite(inv)) {
+    if constexpr (Rescale) return inverse3_rescaled(A, min_scaled_det, inv, scaled_det);
     inv.setZero();
     return Status::Singular;
   }
   return Status::Ok;
 }
 
-// inverse3's retry on the columns scaled to a largest entry of 1 (below).
+// inverse3's retry on the columns scaled to a largest entry of 1.
 template <class S>
 PARDYN_COLD Status inverse3_rescaled(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det) noexcept {
   Mat3<S> unit;
@@ -64,8 +75,7 @@ PARDYN_COLD Status inverse3_rescaled(const Mat3<S>& A, const S& min_scaled_det, 
     }
     unit.col(j) = A.col(j) / m(j);
   }
-  S unit_norms = S(-1), det;
-  const Status st = inverse3_cofactors(unit, min_scaled_det, inv, scaled_det, unit_norms, det);
+  const Status st = inverse3_cofactors<false>(unit, min_scaled_det, inv, scaled_det, S(-1));
   if (!ok(st)) return st;
   for (int j = 0; j < 3; ++j) inv.row(j) /= m(j);  // A = U diag(m): A^-1 = diag(1/m) U^-1
   if (!all_finite(inv)) {
@@ -78,15 +88,7 @@ PARDYN_COLD Status inverse3_rescaled(const Mat3<S>& A, const S& min_scaled_det, 
 template <class S>
 PARDYN_INLINE Status inverse3(const Mat3<S>& A, const S& min_scaled_det, Mat3<S>& inv, S& scaled_det,
                               S norms = S(-1)) noexcept {
-  S det;
-  const Status st = inverse3_cofactors(A, min_scaled_det, inv, scaled_det, norms, det);
-  if (ok(st)) return st;
-  // Refused by the measure, every quantity in range: a genuinely (near-)singular matrix.
-  // Otherwise the cubes left the scalar's range (det or the norms not finite, det flushed to
-  // zero, 1/det overflowed), which the rescaled retry removes where the inverse exists.
-  const bool in_range = is_finite(det) && !(det == S(0)) && is_finite(norms) && norms > S(0);
-  if (in_range && !(abs_value(scaled_det) >= min_scaled_det)) return st;
-  return inverse3_rescaled(A, min_scaled_det, inv, scaled_det);
+  return inverse3_cofactors<true>(A, min_scaled_det, inv, scaled_det, norms);
 }
 
 // General fixed-size solve A x = b by LU with partial pivoting, written out so that no

@@ -12,11 +12,12 @@
 #else
 #define PARDYN_INLINE inline
 #endif
-// A rare recovery path kept out of line, so that the hot path it guards stays small.
+// A rare recovery path kept out of line, so that the hot path it guards stays small. For
+// function templates only (no `inline`: GCC refuses inline together with noinline).
 #if defined(__GNUC__) || defined(__clang__)
-#define PARDYN_COLD inline __attribute__((noinline, cold))
+#define PARDYN_COLD __attribute__((noinline, cold))
 #else
-#define PARDYN_COLD inline
+#define PARDYN_COLD
 #endif
 
 namespace pardyn {

@@ -30,11 +30,13 @@ class PayloadEstimator {
   // The known robot is `m` without payload (its standard parameters, no friction: see
   // set_known_parameters). The estimate starts at zero payload.
   static Status create(const Model& m, const Options& dyn, const RlsOptions<S>& rls, PayloadEstimator& out) noexcept {
-    const Status st = Rls::create(rls, Estimate::Zero(), out.rls_);
+    Parameters known;
+    Status st = Id::parameters(m, known);  // a model whose parameters overflow: NonFiniteInput
+    if (ok(st)) st = Rls::create(rls, Estimate::Zero(), out.rls_);
     if (!ok(st)) return st;
     out.model_ = m;
     out.opt_ = dyn;
-    Id::parameters(m, out.known_);
+    out.known_ = known;
     return Status::Ok;
   }
 

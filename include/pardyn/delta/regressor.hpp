@@ -61,9 +61,10 @@ inline const char* parameter_unit(int i) noexcept {
 }
 
 // The standard parameters of a (symmetric) model: every leg gets the model's values, the
-// friction entries are zero (the kernels model none).
+// friction entries are zero (the kernels model none). NonFiniteInput, pi zeroed, where a
+// product of valid values overflows (m1 c1^2 of a huge arm; identify_fuzz).
 template <class S>
-void parameters(const DeltaModel<S>& m, ParameterVector<S>& pi) noexcept {
+Status parameters(const DeltaModel<S>& m, ParameterVector<S>& pi) noexcept {
   const auto& q = m.params();
   pi.setZero();
   for (int i = 0; i < 3; ++i) {
@@ -74,6 +75,7 @@ void parameters(const DeltaModel<S>& m, ParameterVector<S>& pi) noexcept {
     pi(leg_param(i, LegParam::m2)) = q.m2;
   }
   pi(kPlatformBegin) = q.mP;
+  return pardyn::detail::finite_parameters_or_zero(pi);
 }
 
 // The model of a parameter vector, where it maps onto one: the three legs equal (within
@@ -225,7 +227,7 @@ struct IdentificationTraits {
                                 Regressor<S>& Y, const Options& opt) noexcept {
     return delta::regressor_joint(m, q, qd, qdd, Y, opt);
   }
-  static void parameters(const Model& m, ParameterVector<S>& pi) noexcept { delta::parameters(m, pi); }
+  static Status parameters(const Model& m, ParameterVector<S>& pi) noexcept { return delta::parameters(m, pi); }
   static Status from_parameters(const ParameterVector<S>& pi, const Model& base, Model& out,
                                 ParameterMask* unmapped = nullptr) noexcept {
     return delta::from_parameters(pi, base, out, unmapped);

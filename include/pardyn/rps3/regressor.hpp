@@ -65,7 +65,7 @@ inline const char* parameter_unit(int i) noexcept {
 }
 
 template <class S>
-void parameters(const RPS3Model<S>& m, ParameterVector<S>& pi) noexcept {
+Status parameters(const RPS3Model<S>& m, ParameterVector<S>& pi) noexcept {
   const auto& q = m.params();
   pi.setZero();
   const S b = q.l2 - q.c2;
@@ -84,6 +84,7 @@ void parameters(const RPS3Model<S>& m, ParameterVector<S>& pi) noexcept {
   pi(kPlatformBegin + 7) = J(1, 1);
   pi(kPlatformBegin + 8) = (J(1, 2) + J(2, 1)) / S(2);
   pi(kPlatformBegin + 9) = J(2, 2);
+  return pardyn::detail::finite_parameters_or_zero(pi);
 }
 
 // The model of a parameter vector where it maps onto one: equal legs (within leg_tolerance,
@@ -250,7 +251,7 @@ struct IdentificationTraits {
                                 Regressor<S>& Y, const Options& opt) noexcept {
     return rps3::regressor_joint(m, A, q, qd, qdd, Y, opt);
   }
-  static void parameters(const Model& m, ParameterVector<S>& pi) noexcept { rps3::parameters(m, pi); }
+  static Status parameters(const Model& m, ParameterVector<S>& pi) noexcept { return rps3::parameters(m, pi); }
   static Status from_parameters(const ParameterVector<S>& pi, const Model& base, Model& out,
                                 ParameterMask* unmapped = nullptr) noexcept {
     return rps3::from_parameters(pi, base, out, unmapped);

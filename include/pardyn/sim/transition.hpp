@@ -36,7 +36,11 @@ struct Stage {
     const JointVectorOf<Traits> q = z.template head<n>(), qd = z.template tail<n>();
     const Status st = pardyn::forward_dynamics_derivatives<Traits>(model, q, qd, u, fq, fqd, fu, opt, &qdd);
     if (!ok(st)) return st;
-    k << qd, qdd;
+    // Halves by fixed-size blocks, not `k << qd, qdd`: the comma initializer assigns through
+    // dynamic-size blocks, whose 4-wide packet path GCC 12 -O3 flags as reading past a float
+    // 3-vector (-Warray-bounds, a false positive that -Werror turns into a build failure).
+    k.template head<n>() = qd;
+    k.template tail<n>() = qdd;
     G.setZero();
     G.template topRightCorner<n, n>().setIdentity();
     G.template bottomLeftCorner<n, n>() = fq;
@@ -57,7 +61,8 @@ Status transition_jacobians_from(const Source& model, const JointVectorOf<Traits
   constexpr int n = Traits::kDof;
   using Z = Eigen::Matrix<S, 2 * n, 1>;
   Z x, next;
-  x << q, qd;
+  x.template head<n>() = q;  // fixed-size halves (see Stage::evaluate)
+  x.template tail<n>() = qd;
   Status st = dt > S(0) && pardyn::detail::is_finite(dt) ? Status::Ok : Status::InvalidParameters;
   if (ok(st) && integrator != Integrator::SemiImplicitEuler && integrator != Integrator::RK4)
     st = Status::InvalidParameters;

@@ -37,7 +37,9 @@ class CubicPath {
     t_[0] = S(0);
     bool any = false;
     for (int k = 1; k < count; ++k) {
-      const S h = (y_.col(k) - y_.col(k - 1)).norm();
+      // stableNorm: the squares of a chord overflow float above ~1e19 m and underflow below
+      // ~1e-19 m; a path is fitted at any size (chords of dy, O(1), need no care).
+      const S h = (y_.col(k) - y_.col(k - 1)).stableNorm();
       if (!(h > S(0))) return Status::NonMonotonePath;  // a repeated sample: no direction there
       if (!pardyn::detail::is_finite(h)) return Status::NonFiniteInput;
       t_[k] = t_[k - 1] + h;
@@ -71,20 +73,23 @@ class CubicPath {
   S knot(int k) const noexcept { return t_[k]; }
   Point sample(int k) const noexcept { return y_.col(k); }
 
-  // y(s), y'(s), y''(s); s is clamped to [0, length()].
+  // y(s), y'(s), y''(s); s is clamped to [0, length()]; zero for a NaN s or an empty path.
   void evaluate(S s, Point& y, Point& dy, Point& ddy) const noexcept {
-    if (n_ < 2) { y.setZero(); dy.setZero(); ddy.setZero(); return; }
+    if (n_ < 2 || !(s == s)) { y.setZero(); dy.setZero(); ddy.setZero(); return; }
     if (s < S(0)) s = S(0);
     if (s > t_[n_ - 1]) s = t_[n_ - 1];
     const int k = segment(s);
-    const S h = t_[k + 1] - t_[k], A = t_[k + 1] - s, B = s - t_[k];
-    const S ih = S(1) / h;
+    const S h = t_[k + 1] - t_[k], ih = S(1) / h;
+    // In the segment's own coordinates a = (t_{k+1} - s) / h, b = (s - t_k) / h in [0, 1]:
+    // the textbook form's A^3 / h (A = a h, a length cubed) overflowed float for a path longer
+    // than ~1e13 (timing_fuzz), and M h is the size of a length.
+    const S a = (t_[k + 1] - s) * ih, b = (s - t_[k]) * ih;
     const auto Mk = m_.col(k), Mk1 = m_.col(k + 1);
     const auto yk = y_.col(k), yk1 = y_.col(k + 1);
-    y = (Mk * (A * A * A) + Mk1 * (B * B * B)) * (ih / S(6)) + (yk - Mk * (h * h / S(6))) * (A * ih) +
-        (yk1 - Mk1 * (h * h / S(6))) * (B * ih);
-    dy = (Mk1 * (B * B) - Mk * (A * A)) * (ih / S(2)) + (yk1 - yk) * ih - (Mk1 - Mk) * (h / S(6));
-    ddy = (Mk * A + Mk1 * B) * ih;
+    const Point Mkh = Mk * h, Mk1h = Mk1 * h;
+    y = yk * a + yk1 * b + (Mkh * (a * a * a - a) + Mk1h * (b * b * b - b)) * (h / S(6));
+    dy = (yk1 - yk) * ih + (Mk1h * (S(3) * b * b - S(1)) - Mkh * (S(3) * a * a - S(1))) / S(6);
+    ddy = Mk * a + Mk1 * b;
   }
 
  private:

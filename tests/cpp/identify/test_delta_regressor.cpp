@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <random>
 
+#include <pardyn/core/payload_estimator.hpp>
 #include <pardyn/delta/regressor.hpp>
 
 #include "delta/delta_fixtures.hpp"
@@ -281,6 +282,24 @@ TEST(DeltaRegressor, ParametersRoundTripExactly) {
     ASSERT_EQ(inverse_dynamics(other, s.p, s.pd, s.pdd, t2), Status::Ok);
     EXPECT_LT((t1 - t2).cwiseAbs().maxCoeff(), 1e-12 * t1.cwiseAbs().maxCoeff());
   }
+}
+
+// identify_fuzz (seed 1, 6,575 executions): a valid model whose standard parameters overflow
+// (products such as m1 c1^2 of finite masses and lengths) gave pi with inf and no status.
+// Now NonFiniteInput with pi zeroed, and the payload estimator refuses such a robot.
+TEST(DeltaRegressor, ParametersThatOverflowAreRefused) {
+  DeltaParams<double> q = DeltaModel<double>().params();
+  q.m1 = 1e300;
+  q.c1 = 1e10;
+  DeltaModel<double> m;
+  ASSERT_EQ(DeltaModel<double>::create(q, m), Status::Ok);
+  PV pi = PV::Constant(7);
+  EXPECT_EQ(parameters(m, pi), Status::NonFiniteInput);
+  EXPECT_TRUE(pi.isZero(0));
+  PayloadEstimator<IdentificationTraits<double>> pe;
+  EXPECT_EQ(PayloadEstimator<IdentificationTraits<double>>::create(m, {}, RlsOptions<double>(), pe), Status::NonFiniteInput);
+  EXPECT_EQ(parameters(DeltaModel<double>(), pi), Status::Ok);
+  EXPECT_TRUE(pi.allFinite() && pi(kPlatformBegin) > 0);
 }
 
 TEST(DeltaRegressor, ParametersThatDoNotMapAreNamed) {

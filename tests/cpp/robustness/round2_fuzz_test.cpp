@@ -5,6 +5,7 @@
 
 #include "pardyn/carpal.hpp"
 #include "pardyn/core/rls.hpp"
+#include "pardyn/timing/spline.hpp"
 #include "robustness/robustness_helpers.hpp"
 
 namespace {
@@ -58,6 +59,41 @@ TEST(FuzzRegression, RlsUpdateWhoseNoiseVarianceOverflowsIsRefused) {
   EXPECT_TRUE(std::isfinite(rls.noise_variance()));
   EXPECT_NEAR(rls.estimate()(0), 1.0f, 5e-2f);
   EXPECT_NEAR(rls.estimate()(1), 2.0f, 5e-2f);
+}
+
+// timing_fuzz (seed 1, 2,956 executions): a float path of points ~1e18 m fitted Ok, but
+// CubicPath::evaluate returned NaN: the textbook spline form cubes the distance to the knots
+// (A^3 ~ 1e54 overflows float) before dividing by h. Now in the segment's own coordinates
+// (a, b in [0, 1]): the same values as the unit path scaled, at any size the fit accepts.
+// A NaN arc length gives zeros instead of NaN.
+TEST(FuzzRegression, TimingSplineOfAHugePathIsFiniteInFloat) {
+  auto fit = [](float scale, timing::CubicPath<float, 3, 8>& path) {
+    float pts[15];
+    for (int k = 0; k < 5; ++k) {
+      pts[3 * k] = scale * float(k);
+      pts[3 * k + 1] = scale * std::sin(float(k));
+      pts[3 * k + 2] = scale * 0.1f * float(k * k);
+    }
+    return path.fit(pts, 5, 0);
+  };
+  timing::CubicPath<float, 3, 8> unit;
+  ASSERT_EQ(fit(1.0f, unit), timing::Status::Ok);
+  for (float scale : {1e-20f, 1e13f, 1e18f, 1e24f}) {
+    timing::CubicPath<float, 3, 8> path;
+    ASSERT_EQ(fit(scale, path), timing::Status::Ok) << scale;
+    for (float u : {0.0f, 0.13f, 0.37f, 0.5f, 0.99f, 1.0f}) {
+      Eigen::Vector3f y, dy, ddy, y1, dy1, ddy1;
+      path.evaluate(u * path.length(), y, dy, ddy);
+      unit.evaluate(u * unit.length(), y1, dy1, ddy1);
+      ASSERT_TRUE(pardyn_test::all_finite(y) && pardyn_test::all_finite(dy) && pardyn_test::all_finite(ddy)) << scale;
+      EXPECT_LT((y / scale - y1).cwiseAbs().maxCoeff(), 1e-5f) << scale << " " << u;
+      EXPECT_LT((dy - dy1).cwiseAbs().maxCoeff(), 1e-5f) << scale << " " << u;
+      EXPECT_LT((ddy * scale - ddy1).cwiseAbs().maxCoeff(), 1e-4f) << scale << " " << u;
+    }
+  }
+  Eigen::Vector3f y, dy, ddy;
+  unit.evaluate(std::nanf(""), y, dy, ddy);
+  EXPECT_TRUE(y.isZero(0) && dy.isZero(0) && ddy.isZero(0));
 }
 
 }  // namespace

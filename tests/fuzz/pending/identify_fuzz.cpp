@@ -4,8 +4,9 @@
 // and core/payload_estimator.hpp (create, update, payload_changed, reset); float and double.
 // Asserts: no crash or UB, outputs finite when Ok and zeroed otherwise, a refused update leaves
 // the estimate and covariance as they were, and, scale-free (relative to the magnitudes of the
-// terms Y_kj pi_j), Y pi equals the inverse dynamics in the robot's own units, for the model and
-// for every model from_parameters() accepts, whose parameters() give back the vector it was made from.
+// terms Y_kj pi_j and of the state's terms at the robot's parameter scale), Y pi equals the
+// inverse dynamics in the robot's own units, for the model and for every model
+// from_parameters() accepts, whose parameters() give back the vector it was made from.
 #include <algorithm>
 #include <cstring>
 
@@ -50,18 +51,26 @@ template <class S> struct Id<S, 3> : carpal::IdentificationTraits<S> {
   }
 };
 
-// |Y pi - tau| per actuator within tol of the terms' magnitudes sum_j |Y_kj pi_j| + |tau_k|
-// (in double: a product that over- or underflows in S does not enter the comparison), plus a
-// floor for subnormal numbers: a parameter or a product of parameters the kernel forms below
-// the normal range carries an absolute rounding error of up to denorm_min, not a relative one,
-// which the state's factors then scale by up to |Y_kj| (the finding of tests/fuzz/corpus/
-// identify/regress_subnormal_parameters: a model from_parameters() made of parameters scaled
-// by 8e-320, whose torque at accelerations of 1e183 met Y pi to 5e-6, not 1e-7).
+// |Y pi - tau| per actuator within tol of the computation's magnitudes, plus a floor for
+// subnormal numbers. The magnitudes: the terms Y_kj pi_j and tau_k, and the state's own terms
+// at the robot's parameter scale, sum_j |Y_kj| max_j |pi_j|: the kernels form the whole
+// chain's motion (here the legs' terms reach 4e17, Y's leg columns) even where a body's
+// parameters are small or zero, and their rounding is relative to those terms, not to the
+// torque they cancel down to (the finding kept as tests/fuzz/corpus/identify/regress_float_cancellation: a Carpal
+// Wrist with massless legs at rates whose leg columns reach 4e17 while the tool's torque is
+// 6.6e4: double kept the torque to 9 (1e-4 relative, the last bits of terms ~1e17 that cancel),
+// float gave 2^31). The comparison is in double, so a product that over- or underflows in S
+// does not enter it. The subnormal floor: a parameter or a product of parameters the kernel
+// forms below the normal range carries an absolute rounding error of up to denorm_min, not a
+// relative one, which the state's factors then scale by up to |Y_kj| (the finding of
+// tests/fuzz/corpus/identify/regress_subnormal_parameters: a model from_parameters() made of
+// parameters scaled by 8e-320, whose torque at accelerations of 1e183 met Y pi to 5e-6, not 1e-7).
 template <class YM, class PV>
 void check_linear(const YM& Y, const PV& pi, const Vec3<typename PV::Scalar>& tau, double tol, const char* what) {
   const Eigen::MatrixXd Yd = Y.template cast<double>();
   const Eigen::VectorXd pd = pi.template cast<double>();
   const double tiny = double(std::numeric_limits<typename PV::Scalar>::denorm_min());
+  const double pmax = pd.cwiseAbs().maxCoeff();
   for (int k = 0; k < 3; ++k) {
     double sum = 0, size = std::abs(double(tau(k))), reach = 0;
     for (int j = 0; j < Yd.cols(); ++j) {
@@ -69,6 +78,7 @@ void check_linear(const YM& Y, const PV& pi, const Vec3<typename PV::Scalar>& ta
       size += std::abs(Yd(k, j) * pd(j));
       reach += std::abs(Yd(k, j));
     }
+    size += reach * pmax;
     const double floor = 1e3 * tiny * (Yd.cols() + reach);
     PARDYN_FUZZ_CHECK(std::abs(sum - double(tau(k))) <= tol * size + floor, what);
   }
@@ -132,9 +142,13 @@ void run(Reader& in, std::uint8_t flags) {
   const Vec3<S> q = in.vec<S, 3>(raw, Fam::q_lo, Fam::q_hi), qd = in.vec<S, 3>(raw, -3, 3),
                 qdd = in.vec<S, 3>(raw, -30, 30);
 
+  // A valid model's standard parameters are products of its values (m1 c1^2, ...), which can
+  // overflow where the values do not (found at seed 1: parameters() returned inf): refused
+  // then, zeroed.
   PV pi;
-  I::parameters(m, pi);
-  PARDYN_FUZZ_CHECK(finite(pi), "parameters of a valid model finite");
+  const Status sp0 = I::parameters(m, pi);
+  check_outputs(ok(sp0), pi, "parameters");
+  if (!ok(sp0)) return;
 
   YM Y;
   Status sy = I::regressor_joint(m, q, qd, qdd, Y, opt);
@@ -171,8 +185,7 @@ void run(Reader& in, std::uint8_t flags) {
     if (ok(sp)) {
       PARDYN_FUZZ_CHECK(mask == 0, "from_parameters Ok: nothing unmapped");
       PV back;
-      I::parameters(out, back);
-      PARDYN_FUZZ_CHECK(finite(back), "parameters of from_parameters finite");
+      PARDYN_FUZZ_CHECK(ok(I::parameters(out, back)) && finite(back), "parameters of from_parameters finite");
       PARDYN_FUZZ_CHECK(amax(back - pi2) <= tol * (amax(pi2) + amax(pi)), "parameters(from_parameters(pi)) = pi");
       if (ok(sy)) {
         Vec3<S> t2;
