@@ -53,18 +53,16 @@ endfunction()
 
 # pardyn_add_alloc_gtest(<name> <sources>...): a program that counts heap allocations by
 # interposing malloc and operator new (tests/cpp/common/alloc_counter.hpp); outside the
-# sanitizer build, whose runtime owns malloc. Built at -O1: GCC 12 at -O3 reports a false
-# -Warray-bounds (an error under -Werror) in Eigen's SSE packet load when
-# sim/transition.hpp's Stage::evaluate packs two float 3-vectors into a 6-vector, in the
-# per-family translation units below (docs/robustness.md, "Open items"). An allocation count
-# does not depend on the optimiser, which can only remove allocations. Their compile is
+# sanitizer build, whose runtime owns malloc. Built with the tree's flags (Release: -O3
+# -Werror), so they also show that a user's -O3 -Werror build of every kernel compiles with
+# GCC (GCC 12's false -Warray-bounds in sim/transition.hpp, which kept them at -O1 for a
+# session, is gone with the kernel's fixed-size halves; docs/robustness.md). Their compile is
 # dominated by the instantiation of every kernel for float and double (GCC,
 # test_derivatives_allocations as one file: 507 s at -O3, 508 s at -O1), hence one
 # translation unit per family where it is heavy.
 function(pardyn_add_alloc_gtest name)
   if(PARDYN_WITH_UNSANITIZABLE)
     _pardyn_gtest(${name} ${ARGN})
-    target_compile_options(${name} PRIVATE -O1)
   endif()
 endfunction()
 
