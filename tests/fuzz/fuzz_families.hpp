@@ -4,6 +4,9 @@
 // fuzzed parameters (the ranges of delta_fuzz, rps3_fuzz and carpal_fuzz), fuzzed dynamics
 // options (method, tolerances, negative ones included), and the joint range a mapped input
 // draws from. Family index: 0 Delta, 1 3-RPS revolute, 2 3-RPS prismatic, 3 Carpal Wrist.
+#include <cstdint>
+#include <type_traits>
+
 #include "fuzz_common.hpp"  // tests/fuzz/ on the include path
 #include "pardyn/carpal.hpp"
 #include "pardyn/delta.hpp"
@@ -119,5 +122,21 @@ double amax(const Eigen::MatrixBase<Derived>& v) {
 // Relative tolerance of a check that compares two formulations computed in S.
 template <class S>
 double tolerance() { return sizeof(S) == 4 ? 2e-3 : 1e-8; }
+
+// The round-2 harnesses' dispatch on their flags byte: bit 0 the scalar (float, else double),
+// bits 3-4 the family of Family<S, F> (0 Delta, 1 3-RPS revolute, 2 3-RPS prismatic, 3 Carpal).
+// Calls run(S(), std::integral_constant<int, F>()).
+template <class Run>
+void dispatch(std::uint8_t flags, Run&& run) {
+  auto family = [&](auto scalar) {
+    switch ((flags >> 3) & 3) {
+      case 0: run(scalar, std::integral_constant<int, 0>()); break;
+      case 1: run(scalar, std::integral_constant<int, 1>()); break;
+      case 2: run(scalar, std::integral_constant<int, 2>()); break;
+      default: run(scalar, std::integral_constant<int, 3>()); break;
+    }
+  };
+  if (flags & 1) family(float()); else family(double());
+}
 
 }  // namespace pardyn_fuzz

@@ -229,22 +229,12 @@ void run(Reader& in, std::uint8_t flags) {
   if (what & 64) fuzz_rls<S>(in, raw);
 }
 
-template <class S>
-void run_family(Reader& in, std::uint8_t flags) {
-  switch ((flags >> 3) & 3) {
-    case 0: run<S, 0>(in, flags); break;
-    case 1: run<S, 1>(in, flags); break;
-    case 2: run<S, 2>(in, flags); break;
-    default: run<S, 3>(in, flags); break;
-  }
-}
-
 }  // namespace
 
 // flags: bit 0 float, bit 1 raw bit patterns, bit 2 fuzzed model parameters, bits 3-4 family.
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Reader in(data, size);
   const std::uint8_t flags = in.byte();
-  if (flags & 1) run_family<float>(in, flags); else run_family<double>(in, flags);
+  pardyn_fuzz::dispatch(flags, [&](auto s, auto f) { run<decltype(s), decltype(f)::value>(in, flags); });
   return 0;
 }
