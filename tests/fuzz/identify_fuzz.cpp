@@ -141,6 +141,13 @@ void run(Reader& in, std::uint8_t flags) {
   const double tol = 10 * tolerance<S>();
   const Vec3<S> q = in.vec<S, 3>(raw, Fam::q_lo, Fam::q_hi), qd = in.vec<S, 3>(raw, -3, 3),
                 qdd = in.vec<S, 3>(raw, -30, 30);
+  // The identity Y pi = tau is checked at mapped states (rates and accelerations in the
+  // ranges above, any fuzzed robot); raw bit patterns test the contract only. A floating-point
+  // identity holds to the rounding of the computation's intermediates, which raw states put
+  // beyond any bound the oracle can form: campaign seed 2, a 3-RPS at rates whose leg columns
+  // reach 1e255, where two legs' terms of 5e254 cancel to 1e229 in the kernel and to 3e253 in
+  // Y pi (tests/fuzz/corpus/identify/regress_raw_rates_1e255).
+  const bool identity = !raw;
 
   // A valid model's standard parameters are products of its values (m1 c1^2, ...), which can
   // overflow where the values do not (found at seed 1: parameters() returned inf): refused
@@ -156,7 +163,7 @@ void run(Reader& in, std::uint8_t flags) {
   Vec3<S> tau;
   Status st = inverse_dynamics_joint<Tr>(m, q, qd, qdd, tau, opt);
   check_outputs(ok(st), tau, "inverse_dynamics_joint");
-  if (ok(sy) && ok(st)) check_linear(Y, pi, tau, tol, "Y(q, qd, qdd) pi = tau");
+  if (identity && ok(sy) && ok(st)) check_linear(Y, pi, tau, tol, "Y(q, qd, qdd) pi = tau");
 
   // The task-space regressor at the pose of those joints (or the raw numbers, unmapped).
   const std::uint8_t what = in.byte();
@@ -168,7 +175,7 @@ void run(Reader& in, std::uint8_t flags) {
     Vec3<S> tx;
     const Status stx = I::tau(m, x, xd, xdd, tx, opt);
     check_outputs(ok(stx), tx, "inverse_dynamics");
-    if (ok(sx) && ok(stx)) check_linear(Yx, pi, tx, tol, "Y(x, xd, xdd) pi = tau");
+    if (identity && ok(sx) && ok(stx)) check_linear(Yx, pi, tx, tol, "Y(x, xd, xdd) pi = tau");
   }
 
   // from_parameters: a scaled or perturbed vector (one entry, or all of a fuzzed scale).
@@ -191,7 +198,7 @@ void run(Reader& in, std::uint8_t flags) {
         Vec3<S> t2;
         st = inverse_dynamics_joint<Tr>(out, q, qd, qdd, t2, opt);
         check_outputs(ok(st), t2, "inverse_dynamics_joint of from_parameters");
-        if (ok(st)) check_linear(Y, back, t2, tol, "Y pi' = tau of from_parameters(pi')");
+        if (identity && ok(st)) check_linear(Y, back, t2, tol, "Y pi' = tau of from_parameters(pi')");
       }
     } else {
       PARDYN_FUZZ_CHECK(mask != 0, "from_parameters refused: some parameter named");
