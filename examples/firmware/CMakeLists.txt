@@ -63,11 +63,12 @@ foreach(family rps3 carpal)
   endif()
 endforeach()
 message(STATUS "pardyn firmware: ${PARDYN_ARM_TARGET} (${PARDYN_FW_SCALAR}), families: delta ${_fw_families}")
-# The Delta's forward-dynamics derivatives and transition-Jacobian step: OFF by default, as
-# core/derivatives.hpp's forward_dynamics_derivatives solves with a matrix right-hand side
-# (llt.solve of a 3x3), which links Eigen's blocked triangular solver and its malloc branch,
-# so they link only with PARDYN_FW_ALLOW_HEAP=ON (docs/embedded.md).
-option(PARDYN_FW_DERIVATIVES "Build the Delta's derivative kernels into the firmware (needs PARDYN_FW_ALLOW_HEAP)" OFF)
+# The Delta's forward-dynamics derivatives and transition-Jacobian step: OFF by default. They
+# link under the no-heap guard since core/derivatives.hpp solves column by column (a matrix
+# right-hand side linked Eigen's blocked triangular solver and its malloc branch), but on the
+# M4F the transition step still returns a zero A under QEMU (docs/embedded.md), so they are
+# not among the measured kernels yet.
+option(PARDYN_FW_DERIVATIVES "Build the Delta's derivative kernels into the firmware (docs/embedded.md)" OFF)
 if(PARDYN_FW_DERIVATIVES)
   set(PARDYN_FW_WITH_DERIVATIVES 1)
 else()

@@ -223,9 +223,16 @@ Status forward_dynamics_derivatives_from(const Source& src, const JointVectorOf<
   Status st = forward_dynamics_factored<Traits>(plain_model<Traits>(src), q, qd, tau, opt, qdd, M, llt);
   if (ok(st)) st = efforts_jacobians<Traits>(rates_source<Traits>(src), q, qd, qdd, opt, dqdd_dq, dqdd_dqd);
   if (ok(st)) {
-    dqdd_dq = -llt.solve(dqdd_dq);
-    dqdd_dqd = -llt.solve(dqdd_dqd);
-    dqdd_dtau = llt.solve(JointMatrix<Traits>::Identity());
+    // Column by column: a matrix right-hand side instantiates Eigen's blocked triangular
+    // solver, whose workspace branch links malloc (no firmware build allows it); the vector
+    // solve is the one forward_dynamics already uses.
+    using Column = JointVectorOf<Traits>;
+    for (int c = 0; c < Traits::kDof; ++c) {
+      const Column a = dqdd_dq.col(c), b = dqdd_dqd.col(c);
+      dqdd_dq.col(c) = -llt.solve(a);
+      dqdd_dqd.col(c) = -llt.solve(b);
+      dqdd_dtau.col(c) = llt.solve(Column::Unit(c));
+    }
     if (!finite_all(dqdd_dq, dqdd_dqd, dqdd_dtau)) st = Status::NonFiniteInput;
   }
   if (!ok(st)) {
