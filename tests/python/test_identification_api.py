@@ -79,10 +79,10 @@ def test_parameters_that_overflow_are_refused_by_name():
     """A valid robot whose standard parameters overflow double (m1 c1^2 of a 1e300 kg arm with
     its centre of mass 1e10 m out; identify_fuzz found the C++ kernel returning inf): parameters()
     raises instead of returning inf, parameter_names() still works, the payload estimator refuses."""
-    robot = pardyn.Delta(m1=1e300, c1=1e10)
+    robot = pardyn.Delta(R=0.2, r=0.05, L=0.4, l=0.9, m1=1e300, m2=0.3, mP=1.0, c1=1e10)
     assert robot.parameter_names()[0] == "J1_0"
     with pytest.raises(ValueError, match="Delta.parameters: the standard parameters of this robot overflow"):
         robot.parameters()
     with pytest.raises(ValueError, match="overflow"):
         pardyn.PayloadEstimator(robot)
-    assert np.isfinite(pardyn.Delta().parameters()).all()
+    assert np.isfinite(pardyn.Delta.brinker2015().parameters()).all()
