@@ -15,6 +15,8 @@ foreach(src ${_harnesses})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${PARDYN_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE Eigen3::Eigen)
-  target_compile_options(${name} PRIVATE -O1 -g -fsanitize=fuzzer ${_san} -Wall -Wextra)
+  # -g1 (line tables): the reports' stack traces keep file and line, and the build takes 0.8
+  # of -g's time (delta_fuzz: 51 s against 64 s).
+  target_compile_options(${name} PRIVATE -O1 -g1 -fsanitize=fuzzer ${_san} -Wall -Wextra)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer ${_san})
 endforeach()
