@@ -149,9 +149,12 @@ Status from_parameters(const ParameterVector<S>& pi, const CarpalModel<S>& base,
     q.tool_inertia = Io - mt * (c.squaredNorm() * Mat3<S>::Identity() - c * c.transpose());
   }
   if (bad == 0) {
-    const Status st = CarpalModel<S>::create(q, out);
-    if (ok(st)) return st;
-    bad = parameter_bit(kInertialParams) - 1;  // the model refused the set as a whole (a mass < 0, a non-physical tensor)
+    auto standard = [](const CarpalModel<S>& mm) {
+      ParameterVector<S> back;
+      return parameters(mm, back);
+    };
+    if (pardyn::detail::create_mapped(q, out, standard)) return Status::Ok;
+    bad = parameter_bit(kInertialParams) - 1;  // the model refused the set as a whole (a mass < 0, a non-physical tensor), or its parameters overflow
   }
   if (unmapped) *unmapped = bad;
   return Status::InvalidParameters;

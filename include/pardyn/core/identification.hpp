@@ -83,6 +83,18 @@ Status finite_parameters_or_zero(Eigen::Matrix<S, P, 1>& pi) noexcept {
   return Status::NonFiniteInput;
 }
 
+// The end of every from_parameters(): the model of the values q, where the family's create()
+// accepts them and their standard parameters (`standard(model)`, a Status) do not overflow
+// (finite values can still make m c^2 overflow: a tiny m1 and a huge m1 c1; identify_fuzz);
+// `out` is left unchanged otherwise.
+template <class Model, class Params, class Standard>
+bool create_mapped(const Params& q, Model& out, Standard&& standard) noexcept {
+  Model m;
+  if (!ok(Model::create(q, m)) || !ok(standard(m))) return false;
+  out = m;
+  return true;
+}
+
 // The symmetric model's value v[kind] of each per-leg parameter (common_value over the three
 // legs); returns the bits of the kinds whose legs differ.
 template <int LegParams, class S, int P>

@@ -91,11 +91,14 @@ class TimeOptimal {
   S controllable_max(int i) const noexcept { return xmax_[i]; }
   const Point& point(int g) const noexcept { return pts_[g]; }  // constraint point g = i * sub + j
 
-  // Number of samples of period dt covering [0, duration()] (the last one at or after the end).
+  // Number of samples of period dt covering [0, duration()] (the last one at or after the end);
+  // 0 for no plan, dt <= 0 or NaN, and a count beyond int (converting it would be UB).
   int sample_count(S dt) const noexcept {
     using std::ceil;
     if (ng_ == 0 || !(dt > S(0))) return 0;
-    return static_cast<int>(ceil(duration() / dt)) + 1;
+    const S n = ceil(duration() / dt);
+    if (!(n < S(1e9))) return 0;
+    return static_cast<int>(n) + 1;
   }
 
   Status sample(S t, Sample& out) const noexcept {
@@ -390,7 +393,9 @@ class TimeOptimal {
       sg_[0] = S(0);
       for (int k = 0; k + 1 < nknots_; ++k) {
         const S t0 = knot_s_[k], t1 = k + 2 == nknots_ ? length : knot_s_[k + 1];
-        int n = static_cast<int>(round(S(opt.grid) * t1 / length)) - static_cast<int>(round(S(opt.grid) * t0 / length));
+        // grid (t / L), the fraction first: grid t overflowed float for a path of ~1e37 m
+        // (timing_fuzz, UBSan: inf converted to int).
+        int n = static_cast<int>(round(S(opt.grid) * (t1 / length))) - static_cast<int>(round(S(opt.grid) * (t0 / length)));
         if (n < 1) n = 1;
         if (g + n > MaxGrid) return fail(Status::InvalidParameters);
         for (int j = 1; j <= n; ++j) sg_[g + j] = j == n ? t1 : t0 + (t1 - t0) * S(j) / S(n);

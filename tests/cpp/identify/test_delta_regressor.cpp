@@ -300,6 +300,18 @@ TEST(DeltaRegressor, ParametersThatOverflowAreRefused) {
   EXPECT_EQ(PayloadEstimator<IdentificationTraits<double>>::create(m, {}, RlsOptions<double>(), pe), Status::NonFiniteInput);
   EXPECT_EQ(parameters(DeltaModel<double>(), pi), Status::Ok);
   EXPECT_TRUE(pi.allFinite() && pi(kPlatformBegin) > 0);
+  // from_parameters ends in the same test (identify_fuzz campaign, seed 3: a float 3-RPS
+  // that from_parameters built from a finite vector, whose parameters() overflowed): values
+  // that create() accepts but whose parameters overflow map onto no model, out unchanged.
+  DeltaModel<double> out;
+  const double m1_before = out.params().m1;
+  auto standard = [](const DeltaModel<double>& mm) {
+    PV back;
+    return parameters(mm, back);
+  };
+  EXPECT_FALSE(pardyn::detail::create_mapped(q, out, standard));
+  EXPECT_EQ(out.params().m1, m1_before);
+  EXPECT_TRUE(pardyn::detail::create_mapped(DeltaModel<double>().params(), out, standard));
 }
 
 TEST(DeltaRegressor, ParametersThatDoNotMapAreNamed) {

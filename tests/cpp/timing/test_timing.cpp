@@ -410,3 +410,33 @@ TEST(TimingFloat, FloatAgreesWithDouble) {
 }
 
 }  // namespace
+
+// timing_fuzz (seed 1, 1,299 executions, UBSan): a float task path of ~1e37 m reached the
+// grid's round(grid t / L), where grid t overflowed to inf and was converted to int (UB). The
+// fraction t / L is formed first now: such a path is refused by the kinematics, cleanly.
+// sample_count of a period whose count leaves int is 0 (it converted a huge float too).
+TEST(TimingFloat, HugePathsAndPeriodsAreCleanFailures) {
+  const delta::DeltaModel<float> m;
+  auto pl = make<timing::TimeOptimal<delta::DeltaTraits<float>, 64>>();
+  auto path = make<timing::CubicPath<float, 3, 16>>();
+  std::vector<float> xs;
+  for (int k = 0; k < 5; ++k)
+    for (float v : {0.1f * float(k), 0.05f * float(k * k), -0.8f - 0.01f * float(k)}) xs.push_back(v * 2e37f);
+  ASSERT_EQ(path->fit(xs.data(), 5), timing::Status::Ok);
+  ASSERT_TRUE(std::isfinite(path->length()));
+  timing::Options<float> opt;
+  opt.grid = 40;
+  const auto r = pl->plan_task<timing::DeltaTask<float>>(m, *path, timing::Limits<float, 3, 3>::symmetric(Vec3<float>::Constant(55.0f)), opt);
+  EXPECT_NE(r.status, timing::Status::Ok);
+  EXPECT_EQ(pl->grid(), 0);
+  // A real plan: sample_count is finite for a sane period and 0 for one beyond int.
+  const auto gs = gate_samples();
+  std::vector<float> gf(gs.begin(), gs.end());
+  auto gate = make<timing::CubicPath<float, 3, 256>>();
+  ASSERT_EQ(gate->fit(gf.data(), static_cast<int>(gf.size() / 3)), timing::Status::Ok);
+  auto big = make<timing::TimeOptimal<delta::DeltaTraits<float>, 300>>();
+  ASSERT_EQ((big->plan_task<timing::DeltaTask<float>>(m, *gate, timing::Limits<float, 3, 3>::symmetric(Vec3<float>::Constant(55.0f)), timing::Options<float>()).status),
+            timing::Status::Ok);
+  EXPECT_GT(big->sample_count(1e-3f), 100);
+  EXPECT_EQ(big->sample_count(1e-30f), 0);
+}
