@@ -51,18 +51,23 @@ function(pardyn_add_gtest name)
   endif()
 endfunction()
 
-# pardyn_add_alloc_gtest(<name> <sources>...): a program that counts heap allocations by
-# interposing malloc and operator new (tests/cpp/common/alloc_counter.hpp); outside the
-# sanitizer build, whose runtime owns malloc. Built with the tree's flags (Release: -O3
-# -Werror), so they also show that a user's -O3 -Werror build of every kernel compiles with
-# GCC (GCC 12's false -Warray-bounds in sim/transition.hpp, which kept them at -O1 for a
-# session, is gone with the kernel's fixed-size halves; docs/robustness.md). Their compile is
-# dominated by the instantiation of every kernel for float and double (GCC,
-# test_derivatives_allocations as one file: 507 s at -O3, 508 s at -O1), hence one
-# translation unit per family where it is heavy.
+# pardyn_add_alloc_gtest(<name> [TREE_FLAGS] <sources>...): a program that counts heap
+# allocations by interposing malloc and operator new (tests/cpp/common/alloc_counter.hpp);
+# outside the sanitizer build, whose runtime owns malloc. Built at -O1: an allocation count
+# does not depend on the optimiser (which can only remove allocations), and -O1 compiles in
+# 0.6-0.9 of -O3's time here (test_carpal_allocations.cpp: 38 s against 63 s with GCC 12).
+# TREE_FLAGS keeps the tree's flags (Release: -O3 -Werror) for a program that must also show a
+# user's -O3 -Werror build compiles: test_derivatives_allocations, whose float transition
+# Jacobians met GCC 12's false -Warray-bounds until sim/transition.hpp wrote fixed-size
+# halves (docs/robustness.md, "Sanitizers"). Their compile is dominated by the instantiation
+# of every kernel for float and double, hence one translation unit per family where heavy.
 function(pardyn_add_alloc_gtest name)
+  cmake_parse_arguments(ARG "TREE_FLAGS" "" "" ${ARGN})
   if(PARDYN_WITH_UNSANITIZABLE)
-    _pardyn_gtest(${name} ${ARGN})
+    _pardyn_gtest(${name} ${ARG_UNPARSED_ARGUMENTS})
+    if(NOT ARG_TREE_FLAGS)
+      target_compile_options(${name} PRIVATE -O1)
+    endif()
   endif()
 endfunction()
 
