@@ -149,11 +149,7 @@ Status from_parameters(const ParameterVector<S>& pi, const CarpalModel<S>& base,
     q.tool_inertia = Io - mt * (c.squaredNorm() * Mat3<S>::Identity() - c * c.transpose());
   }
   if (bad == 0) {
-    auto standard = [](const CarpalModel<S>& mm) {
-      ParameterVector<S> back;
-      return parameters(mm, back);
-    };
-    if (pardyn::detail::create_mapped(q, out, standard)) return Status::Ok;
+    if (pardyn::detail::create_mapped<ParameterVector<S>>(q, out)) return Status::Ok;
     bad = parameter_bit(kInertialParams) - 1;  // the model refused the set as a whole (a mass < 0, a non-physical tensor), or its parameters overflow
   }
   if (unmapped) *unmapped = bad;

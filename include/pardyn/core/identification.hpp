@@ -84,13 +84,14 @@ Status finite_parameters_or_zero(Eigen::Matrix<S, P, 1>& pi) noexcept {
 }
 
 // The end of every from_parameters(): the model of the values q, where the family's create()
-// accepts them and their standard parameters (`standard(model)`, a Status) do not overflow
-// (finite values can still make m c^2 overflow: a tiny m1 and a huge m1 c1; identify_fuzz);
-// `out` is left unchanged otherwise.
-template <class Model, class Params, class Standard>
-bool create_mapped(const Params& q, Model& out, Standard&& standard) noexcept {
+// accepts them and their standard parameters (the family's parameters(), found by argument-
+// dependent lookup, into a ParameterVector) do not overflow (finite values can still make
+// m c^2 overflow: a tiny m1 and a huge m1 c1; identify_fuzz); `out` is left unchanged otherwise.
+template <class ParameterVector, class Model, class Params>
+bool create_mapped(const Params& q, Model& out) noexcept {
   Model m;
-  if (!ok(Model::create(q, m)) || !ok(standard(m))) return false;
+  ParameterVector back;
+  if (!ok(Model::create(q, m)) || !ok(parameters(m, back))) return false;
   out = m;
   return true;
 }

@@ -111,11 +111,7 @@ Status from_parameters(const ParameterVector<S>& pi, const DeltaModel<S>& base, 
   if (!(q.m2 >= S(0))) bad |= leg_bits(LegParam::m2);
   if (!(q.mP >= S(0))) bad |= parameter_bit(kPlatformBegin);
   if (bad == 0) {
-    auto standard = [](const DeltaModel<S>& mm) {
-      ParameterVector<S> back;
-      return parameters(mm, back);
-    };
-    if (pardyn::detail::create_mapped(q, out, standard)) return Status::Ok;
+    if (pardyn::detail::create_mapped<ParameterVector<S>>(q, out)) return Status::Ok;
     bad = (parameter_bit(kInertialParams) - 1);  // the validated model refused the set as a whole, or its parameters overflow
   }
   if (unmapped) *unmapped = bad;

@@ -136,11 +136,7 @@ Status from_parameters(const ParameterVector<S>& pi, const RPS3Model<S>& base, R
   const int P = kPlatformBegin;
   q.Jp << pi(P + 4), pi(P + 5), pi(P + 6), pi(P + 5), pi(P + 7), pi(P + 8), pi(P + 6), pi(P + 8), pi(P + 9);
   if (bad == 0) {
-    auto standard = [](const RPS3Model<S>& mm) {
-      ParameterVector<S> back;
-      return parameters(mm, back);
-    };
-    if (pardyn::detail::create_mapped(q, out, standard)) return Status::Ok;
+    if (pardyn::detail::create_mapped<ParameterVector<S>>(q, out)) return Status::Ok;
     bad = parameter_bit(kInertialParams) - 1;  // the model refused the set as a whole (e.g. a non-physical tensor), or its parameters overflow
   }
   if (unmapped) *unmapped = bad;

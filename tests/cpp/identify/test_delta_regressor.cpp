@@ -305,13 +305,9 @@ TEST(DeltaRegressor, ParametersThatOverflowAreRefused) {
   // that create() accepts but whose parameters overflow map onto no model, out unchanged.
   DeltaModel<double> out;
   const double m1_before = out.params().m1;
-  auto standard = [](const DeltaModel<double>& mm) {
-    PV back;
-    return parameters(mm, back);
-  };
-  EXPECT_FALSE(pardyn::detail::create_mapped(q, out, standard));
+  EXPECT_FALSE(pardyn::detail::create_mapped<PV>(q, out));
   EXPECT_EQ(out.params().m1, m1_before);
-  EXPECT_TRUE(pardyn::detail::create_mapped(DeltaModel<double>().params(), out, standard));
+  EXPECT_TRUE(pardyn::detail::create_mapped<PV>(DeltaModel<double>().params(), out));
 }
 
 TEST(DeltaRegressor, ParametersThatDoNotMapAreNamed) {
