@@ -174,7 +174,7 @@ struct DualVec {
   }
 };
 
-template <class T, int N> inline const T& dual_value(const DualVec<T, N>& x) noexcept { return x.v; }
+template <class T, int N> inline auto dual_value(const DualVec<T, N>& x) noexcept -> decltype(dual_value(x.v)) { return dual_value(x.v); }
 }  // namespace pardyn
 
 namespace Eigen {

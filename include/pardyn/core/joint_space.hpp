@@ -12,9 +12,13 @@
 // then the kernels use it and the column route stays as the fallback and test oracle.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
+#include "pardyn/core/dual.hpp"
 #include "pardyn/core/math.hpp"
 #include "pardyn/core/status.hpp"
 
@@ -52,18 +56,44 @@ struct has_mass_matrix<Traits, std::void_t<decltype(Traits::mass_matrix(
 }  // namespace detail
 
 // M(q) of a configured pose from the efforts at rates qd: tau(qd, qdd) = M qdd + h(qd) is
-// affine in qdd, so column j is tau(qd, e_j) - h (kDof + 1 inverse-dynamics calls, h too).
-// The fallback of families without a closed-form M, and the test oracle of those with one.
+// affine in qdd, so column j is (tau(qd, c e_j) - h) / c (kDof + 1 inverse-dynamics calls, h too).
+// Its rounding is eps |h| / c against |M|: with c = 1 a fast state (h grows with qd^2; a float
+// 3-RPS at 540 rad/s has |h| / |M| ~ 1e6) loses every digit of M, and a tiny robot's gravity
+// does the same at rest. So when |h| > 64 c |M| the columns are formed again at c = 2^k near
+// |h| / |M| (a power of two: the scaling is exact), at most twice more; the common state pays
+// one comparison. The fallback of families without a closed-form M, and the test oracle of
+// those with one.
 template <class Traits>
 Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
                                        const typename Traits::JointVector& qd, const typename Traits::Options& opt,
                                        JointMatrix<Traits>& M, typename Traits::JointVector& h) noexcept {
+  using S = typename Traits::Scalar;
   using V = typename Traits::JointVector;
+  using Plain = std::decay_t<decltype(dual_value(std::declval<S>()))>;
   V col;
   Status st = Traits::efforts(model, cfg, qd, V::Zero(), opt, h);
-  for (int j = 0; j < Traits::kDof && ok(st); ++j) {
-    st = Traits::efforts(model, cfg, qd, V::Unit(j), opt, col);
-    M.col(j) = col - h;
+  Plain c(1), inv_c(1);
+  for (int pass = 0; pass < 3 && ok(st); ++pass) {
+    for (int j = 0; j < Traits::kDof && ok(st); ++j) {
+      st = Traits::efforts(model, cfg, qd, V::Unit(j) * S(c), opt, col);
+      M.col(j) = (col - h) * S(inv_c);
+    }
+    if (!ok(st)) break;
+    Plain h_max(0), m_max(0);
+    using std::abs;
+    for (int i = 0; i < Traits::kDof; ++i) {
+      h_max = std::max(h_max, Plain(abs(dual_value(h(i)))));
+      for (int j = 0; j < Traits::kDof; ++j) m_max = std::max(m_max, Plain(abs(dual_value(M(i, j)))));
+    }
+    if (!(h_max > Plain(64) * c * m_max)) break;
+    // M all rounding (or exactly 0) at this c: it is below eps |h| / c, so scale by at least 1 / eps.
+    const Plain m_seen = std::max(m_max, std::numeric_limits<Plain>::epsilon() * h_max / c);
+    int e = 0;
+    std::frexp(h_max / m_seen, &e);  // h_max / m_seen < 2^e
+    const Plain next = std::ldexp(Plain(1), std::min(e, std::numeric_limits<Plain>::max_exponent - 2));
+    if (!(next > c)) break;  // as far as the scalar goes
+    c = next;
+    inv_c = Plain(1) / next;
   }
   if (!ok(st)) {
     M.setZero();

@@ -420,6 +420,15 @@ class TimeOptimal {
         g += n;
       }
       ng_ = g;
+      // A grid step (of the subdivided grid) below min / eps: the LPs' x + 2 ds u fall among
+      // the subnormals, where their rounding is no longer relative (timing_fuzz, campaign seed
+      // 8: a double path of 2.2e-307 rad at 12 points, steps of 1.9e-308, planned a deceleration
+      // of 8.5e19 against a torque limit allowing 23). No grid of the scalar resolves that path
+      // (EmptyPath) or that segment (NonMonotonePath: samples that repeat at its resolution).
+      const S tiny = std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
+      for (int i = 0; i < ng_; ++i)
+        if (!((sg_[i + 1] - sg_[i]) / S(sub_) >= tiny))
+          return fail(length / S(ng_ * sub_) >= tiny ? Status::NonMonotonePath : Status::EmptyPath);
     }
     xcap_ = opt.sd_max * opt.sd_max;
     arm_ = lim.armature;

@@ -6,6 +6,8 @@
 
 #include "pardyn/carpal.hpp"
 #include "pardyn/core/rls.hpp"
+#include "pardyn/rps3.hpp"
+#include "pardyn/rps3/derivatives.hpp"
 #include "pardyn/timing.hpp"
 #include "pardyn/timing/lp2.hpp"
 #include "pardyn/timing/spline.hpp"
@@ -196,11 +198,13 @@ TEST(FuzzRegression, TimingPlanWithAnOverflowingAccelerationIsRefused) {
   if (timing::ok(r.status)) {
     for (int i = 0; i < planner.grid(); ++i) ASSERT_TRUE(std::isfinite(planner.sdd(i))) << i;
   } else {
-    EXPECT_EQ(r.status, timing::Status::NonFiniteInput);
+    EXPECT_EQ(r.status, timing::Status::NonMonotonePath);
     EXPECT_EQ(planner.grid(), 0);
     EXPECT_EQ(planner.duration(), 0.0f);
   }
-  EXPECT_EQ(r.status, timing::Status::NonFiniteInput);
+  // Refused since session 7 before any LP: the segment's grid step, 6e-36, is below min / eps
+  // (TimingGridStepAmongTheSubnormalsIsRefused); before, at the overflowing u (NonFiniteInput).
+  EXPECT_EQ(r.status, timing::Status::NonMonotonePath);
   // Without the near-repeated sample the same problem gives an Ok plan with finite accelerations.
   const float far[6] = {a, a, a, 0x1.999992p-3f, 0x1.333334p-2f, 0x1.99999ap-2f};
   ASSERT_EQ(path.fit(far, 2, 0), timing::Status::Ok);
@@ -295,6 +299,70 @@ TEST(FuzzRegression, TimingSampleAtAGridTimeIsThatGridPoint) {
   EXPECT_EQ(sm.sd, 0.0f);  // rest to rest
   ASSERT_EQ(planner.sample(2 * planner.duration(), sm), timing::Status::Ok);  // clamped to the end
   EXPECT_EQ(sm.s, fx.path.length());
+}
+
+// timing_fuzz (session 6, campaign seed 8, 96,532 executions): a double 3-RPS joint path of
+// 2.2e-307 rad at 12 grid points had steps of 1.9e-308, among the subnormals; the LPs'
+// x + 2 ds u lost their relative rounding and the plan decelerated at 8.5e19 against a torque
+// limit that allowed 23. A grid step below min / eps is refused (EmptyPath: no grid of the
+// scalar resolves that path), and a path whose steps are just above it plans within its limits.
+TEST(FuzzRegression, TimingGridStepAmongTheSubnormalsIsRefused) {
+  using Tr = rps3::RPS3Traits<double, rps3::Actuation::Revolute>;
+  using Lim = timing::Limits<double, 3, 3>;
+  static timing::TimeOptimal<Tr, 64> planner;  // ~ the planner's size: off the stack
+  rps3::RPS3Model<double> m;
+  ASSERT_EQ(rps3::RPS3Model<double>::create(rps3::staicu_example<double>(), m), Status::Ok);
+  const Lim lim = Lim::symmetric(Lim::VecN::Constant(1e3));
+  timing::Options<double> opt;
+  opt.grid = 12;
+  const double tiny = std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon();
+  for (const double scale : {1e-307, 1e-292, 1e-270, 1e-3}) {
+    // joint offsets from the central pose along a bent path of length ~ 3 scale
+    const double pts[9] = {0, 0, 0, scale, 0.5 * scale, 0, 2 * scale, 2 * scale, scale};
+    timing::CubicPath<double, 3, 8> path;
+    ASSERT_EQ(path.fit(pts, 3), timing::Status::Ok) << scale;
+    const timing::Report<double> r = planner.plan_joint(m, path, lim, opt);
+    if (path.length() / (opt.grid * opt.subdivisions) < 0.5 * tiny) {
+      EXPECT_EQ(r.status, timing::Status::EmptyPath) << scale;
+      EXPECT_EQ(planner.grid(), 0);
+      EXPECT_EQ(planner.duration(), 0.0);
+    } else if (path.length() / (opt.grid * opt.subdivisions) > 2 * tiny) {
+      ASSERT_EQ(r.status, timing::Status::Ok) << scale;
+      EXPECT_GT(planner.duration(), 0.0);
+      EXPECT_LE(planner.worst_violation(8), 1e-3) << scale;  // every limit, between grid points too
+    }
+  }
+}
+
+// derivatives_fuzz (session 6, campaign seed 6, 3,543 executions): a float 3-RPS (revolute) at
+// its central pose moving at qd = (0, 540, 0.64) rad/s. The column route formed M from
+// tau(qd, e_j) - h with |h| ~ 1e7 |M|: float kept no digit of M (the forward dynamics' M had
+// 26 on its diagonal for 14.85 and lost the circulant symmetry of the pose), and d qdd / d tau
+// was the inverse of that. The columns are now formed at a scaled acceleration c e_j
+// (core/joint_space.hpp), and M at any speed is M at rest.
+TEST(FuzzRegression, ColumnMassMatrixOfAFastStateKeepsItsDigits) {
+  using Tr = rps3::RPS3Traits<float, rps3::Actuation::Revolute>;
+  rps3::RPS3Model<float> m;
+  ASSERT_EQ(rps3::RPS3Model<float>::create(rps3::staicu_example<float>(), m), Status::Ok);
+  const rps3::DynamicsOptions<float> opt;
+  const Eigen::Vector3f q = Eigen::Vector3f::Zero();
+  Eigen::Matrix3f M0;
+  ASSERT_EQ(mass_matrix<Tr>(m, q, M0, opt), Status::Ok);
+  // the central pose: a circulant M (three legs alike)
+  EXPECT_NEAR(M0(0, 0), M0(1, 1), 1e-5f * M0.norm());
+  EXPECT_NEAR(M0(0, 1), M0(1, 2), 1e-5f * M0.norm());
+  Tr::Configuration cfg;
+  ASSERT_EQ(Tr::configure(m, q, cfg, opt), Status::Ok);
+  for (const float w : {0.0f, 5.0f, 540.0f, 1e4f, 3e4f}) {
+    const Eigen::Vector3f qd(0, w, w * 1.19e-3f);
+    Eigen::Matrix3f M;
+    Eigen::Vector3f h;
+    ASSERT_EQ(mass_matrix_and_bias<Tr>(m, cfg, qd, opt, M, h), Status::Ok) << w;
+    EXPECT_LE((M - M0).cwiseAbs().maxCoeff(), 1e-4f * M0.cwiseAbs().maxCoeff()) << w << " |h| = " << h.norm();
+    Eigen::Matrix3f dq, dqd, dtau;
+    ASSERT_EQ(forward_dynamics_derivatives<Tr>(m, q, qd, Eigen::Vector3f::Zero(), dq, dqd, dtau, opt), Status::Ok);
+    EXPECT_LE((M0 * dtau - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff(), 1e-4f) << w;
+  }
 }
 
 }  // namespace
