@@ -27,6 +27,7 @@ struct Family<S, 0> {
   static constexpr double x_lo = -1.0, x_hi = 1.0;  // platform position [m]
   // The forward kinematics is closed-form: two kernel calls at one joint state see one pose.
   static double solve_tolerance(const Options&) { return 0; }
+  static double q_scale(const Model&) { return 1.0; }  // angles [rad]
   static bool read(Reader& in, bool raw, bool params, Model& m, Options& opt) {
     if (params) {
       pardyn::delta::DeltaParams<S> q;
@@ -64,6 +65,12 @@ struct RPS3Family {
   // 1e-4): two kernel calls at one joint state each solve it and see poses that far apart, so a
   // check that compares them allows that much more (relative) than the rounding of S.
   static double solve_tolerance(const Options& opt) { return std::max(0.0, double(opt.fk.tolerance)); }
+  // The joints' natural size: 1 rad for the revolute scheme, the robot's size for the prismatic.
+  static double q_scale(const Model& m) {
+    if (A == pardyn::rps3::Actuation::Revolute) return 1.0;
+    const auto& p = m.params();
+    return std::max({double(p.l0), double(p.r), double(p.h)});
+  }
   static bool read(Reader& in, bool raw, bool params, Model& m, Options& opt) {
     if (params) {
       pardyn::rps3::RPS3Params<S> q = pardyn::rps3::staicu_example<S>();
@@ -102,6 +109,7 @@ struct Family<S, 3> {
   static constexpr double q_lo = 1.0, q_hi = 3.0;  // leg angles [rad] (2.0: the home pose)
   static constexpr double x_lo = -3.2, x_hi = 3.2;  // (alpha, beta, plunge)
   static double solve_tolerance(const Options&) { return 0; }  // closed-form forward kinematics
+  static double q_scale(const Model&) { return 1.0; }  // angles [rad]
   static bool read(Reader& in, bool raw, bool params, Model& m, Options& opt) {
     if (params) {
       pardyn::carpal::CarpalParams<S> q = pardyn::carpal::canfield1997_prototype<S>();

@@ -53,7 +53,34 @@ struct has_mass_matrix<Traits, std::void_t<decltype(Traits::mass_matrix(
                                    std::declval<const typename Traits::Options&>(),
                                    std::declval<JointMatrix<Traits>&>()))>> : std::true_type {};
 
+// Optional part of the contract: static Status gravity(const Model&, const Configuration&,
+// const Options&, JointVector& g) forms the torques at rest directly (the Delta's closed form,
+// a tenth of an inverse-dynamics call); else they are efforts(q, 0, 0).
+template <class Traits, class = void>
+struct has_gravity : std::false_type {};
+template <class Traits>
+struct has_gravity<Traits, std::void_t<decltype(Traits::gravity(std::declval<const typename Traits::Model&>(),
+                                                                 std::declval<const typename Traits::Configuration&>(),
+                                                                 std::declval<const typename Traits::Options&>(),
+                                                                 std::declval<typename Traits::JointVector&>()))>>
+    : std::true_type {};
+
 }  // namespace detail
+
+// g(q) of a configured pose: the family's closed form when its traits have one, else the
+// efforts at zero rates and accelerations.
+template <class Traits>
+Status configured_gravity(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
+                          const typename Traits::Options& opt, typename Traits::JointVector& g) noexcept {
+  using V = typename Traits::JointVector;
+  Status st;
+  if constexpr (detail::has_gravity<Traits>::value)
+    st = Traits::gravity(model, cfg, opt, g);
+  else
+    st = Traits::efforts(model, cfg, V::Zero(), V::Zero(), opt, g);
+  if (!ok(st)) g.setZero();
+  return st;
+}
 
 // M(q) of a configured pose from the efforts at rates qd: tau(qd, qdd) = M qdd + h(qd) is
 // affine in qdd, so column j is (tau(qd, c e_j) - h) / c (kDof + 1 inverse-dynamics calls, h too).
@@ -183,7 +210,11 @@ Status bias(const typename Traits::Model& model, const typename Traits::JointVec
 template <class Traits>
 Status gravity_torques(const typename Traits::Model& model, const typename Traits::JointVector& q,
                        typename Traits::JointVector& tau_g, const typename Traits::Options& opt = {}) noexcept {
-  return bias<Traits>(model, q, Traits::JointVector::Zero(), tau_g, opt);
+  typename Traits::Configuration cfg;
+  Status st = configure_checked<Traits>(model, q, cfg, opt);
+  if (ok(st)) st = configured_gravity<Traits>(model, cfg, opt, tau_g);
+  if (!ok(st)) { tau_g.setZero(); return st; }
+  return detail::finite_or_zero(tau_g);
 }
 
 // tau = M qdd + h from a joint state.

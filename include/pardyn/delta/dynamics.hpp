@@ -88,6 +88,13 @@ struct DeltaTraits {
     return Status::Ok;
   }
 
+  // Optional part of the contract: the torques at rest in closed form (lagrange_gravity, for
+  // every method), used by gravity_torques and the planner's c(s) (docs/timing.md).
+  static Status gravity(const Model& m, const Configuration& pose, const Options& opt, JointVector& g) noexcept {
+    lagrange_gravity(m, pose, opt.forearm, g);
+    return Status::Ok;  // overflow is caught by the generic layer's finite check
+  }
+
   // Optional part of the contract, used by the simulator and the generic tests.
   static S kinetic_energy(const Model& m, const Configuration& pose, const JointVector& thetad,
                           const Options& opt) noexcept {

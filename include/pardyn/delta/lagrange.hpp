@@ -66,6 +66,20 @@ void lagrange(const DeltaModel<S>& m, const DeltaMotion<S>& mo, const ForearmMod
   lagrange(m, mo.pose, mo.thetad, mo.thetadd, mo.pdd, f, tau, multipliers);
 }
 
+// The torques at rest: lagrange() at zero rates and accelerations, where the elbow
+// accelerations and every inertia term vanish: E_p = -(platform weight) g, E_theta_i =
+// -(leg weight) t_i . g, tau_i = E_theta_i + d_i (N^-1 E_p)_i. The same for every method (the
+// formulations agree) and forearm model (f.s splits the forearm's weight).
+template <class S>
+void lagrange_gravity(const DeltaModel<S>& m, const DeltaPose<S>& pose, const ForearmModel<S>& f, Vec3<S>& tau) noexcept {
+  const auto& q = m.params();
+  const S platform_weight = q.mP + S(3) * q.m2 * f.s;
+  const S leg_weight = m.arm_gravity_lever() + q.m2 * (S(1) - f.s);
+  const Vec3<S> two_lambda = pose.rods_inv * (-platform_weight * m.gravity());
+  for (int i = 0; i < 3; ++i)
+    tau(i) = two_lambda(i) * pose.legs[i].lever - leg_weight * pose.legs[i].tangent.dot(m.gravity());
+}
+
 // The same torques from a platform state (p, pd, pdd) straight from the legs' closed form,
 // without the inverse of N or the full DeltaMotion: the inverse-dynamics path of a servo loop.
 // Two passes over the legs: positions and every check, then the rates (docs/performance.md:

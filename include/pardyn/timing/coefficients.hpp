@@ -4,7 +4,8 @@
 // qdd = q' sdd + q'' sd^2; tau(q, qd, qdd) = M(q) qdd + C(q, qd) + g(q) with C quadratic in qd, so
 //   tau = a(s) sdd + b(s) sd^2 + c(s),  a = M q' = tau(q, 0, q') - c,
 //   b = M q'' + C(q, q') = tau(q, q', q'') - c,  c = g(q) = tau(q, 0, 0):
-// three inverse-dynamics calls at one configured pose, no finite differences.
+// three inverse-dynamics calls at one configured pose (c from the family's closed form when
+// it has one: configured_gravity), no finite differences.
 #include <Eigen/Core>
 
 #include "pardyn/core/joint_space.hpp"
@@ -39,7 +40,7 @@ Status joint_path_point(const typename Traits::Model& model, const typename Trai
   typename Traits::Configuration cfg;
   pardyn::Status st = configure_checked<Traits>(model, q, cfg, opt);
   V t0, ta, tb;
-  if (ok(st)) st = Traits::efforts(model, cfg, V::Zero(), V::Zero(), opt, t0);
+  if (ok(st)) st = configured_gravity<Traits>(model, cfg, opt, t0);
   if (ok(st)) st = Traits::efforts(model, cfg, V::Zero(), dq, opt, ta);
   if (ok(st)) st = Traits::efforts(model, cfg, dq, ddq, opt, tb);
   if (!ok(st)) { out.set_zero(); return from_kernel(st); }
@@ -67,7 +68,7 @@ Status task_path_point(const typename Task::Traits::Model& model, const Eigen::M
   typename Tr::Configuration cfg;
   V q, q_s, q_ss, t0, ta, tb;
   pardyn::Status st = Task::motion(model, x, dx, ddx, q, q_s, q_ss, tb, opt, &cfg);
-  if (ok(st)) st = Tr::efforts(model, cfg, V::Zero(), V::Zero(), opt, t0);
+  if (ok(st)) st = configured_gravity<Tr>(model, cfg, opt, t0);
   if (ok(st)) st = Tr::efforts(model, cfg, V::Zero(), q_s, opt, ta);
   if (!ok(st)) { out.set_zero(); return from_kernel(st); }
   out.p = x; out.dp = dx; out.ddp = ddx;

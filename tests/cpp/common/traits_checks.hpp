@@ -24,6 +24,11 @@ void check_mass_matrix_and_bias(const typename Traits::Model& m, const JV<Traits
   const double scale = 1.0 + tau.norm() + (M * qdd).norm() + h.norm();
   EXPECT_LT((tau - (M * qdd + h)).norm() / scale, tol);
   EXPECT_LT((M - M.transpose()).norm() / (1.0 + M.norm()), tol);
+  // g: gravity_torques (the family's closed form, when it has one) = the efforts at rest.
+  JV<Traits> g, g_rest;
+  ASSERT_EQ(pardyn::gravity_torques<Traits>(m, q, g, opt), pardyn::Status::Ok);
+  ASSERT_EQ(pardyn::bias<Traits>(m, q, JV<Traits>::Zero(), g_rest, opt), pardyn::Status::Ok);
+  EXPECT_LT((g - g_rest).norm() / (1.0 + g_rest.norm()), tol);
   Eigen::SelfAdjointEigenSolver<pardyn::JointMatrix<Traits>> eig(M);
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
 }

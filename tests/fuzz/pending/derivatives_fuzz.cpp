@@ -89,7 +89,10 @@ void run(Reader& in, std::uint8_t flags) {
     PARDYN_FUZZ_CHECK(res <= 30 * cross * amax(Md) * amax(X), "M dqdd/dtau = I");
   }
 
-  // C qd = h - g, relative to the terms' magnitudes.
+  // C qd = h - g, relative to the terms' magnitudes. C's rounding is that of dM/dq, eps |M| /
+  // max(|q|, the joints' natural size) (a float 3-RPS with its legs at 6.5e19 m computes dM/dq to
+  // 6e-27 kg/m, where the true value is far smaller): C qd is exact to eps |M| |qd|^2 over that
+  // size, whatever |C| came out.
   M3 C;
   st = coriolis_matrix<Tr>(m, q, qd, C, opt);
   check_outputs(ok(st), C, "coriolis_matrix");
@@ -100,7 +103,9 @@ void run(Reader& in, std::uint8_t flags) {
   if (ok(st) && ok(sh) && ok(sg)) {
     const Eigen::Vector3d Cqd = C.template cast<double>() * qd.template cast<double>();
     const Eigen::Vector3d hg = h.template cast<double>() - g.template cast<double>();
-    const double scale = 3 * amax(C) * amax(qd) + amax(h) + amax(g);
+    const double qd_max = amax(qd);
+    const double rounding = amax(M) * qd_max * (qd_max / std::max(amax(q), Fam::q_scale(m)));
+    const double scale = 3 * amax(C) * qd_max + amax(h) + amax(g) + (std::isnan(rounding) ? 0.0 : rounding);
     PARDYN_FUZZ_CHECK((Cqd - hg).cwiseAbs().maxCoeff() <= 100 * cross * scale, "C qd = h - g");
   }
 
