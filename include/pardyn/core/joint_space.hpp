@@ -82,14 +82,27 @@ Status configured_gravity(const typename Traits::Model& model, const typename Tr
   return st;
 }
 
+namespace detail {
+// 2^-(p/2) for a p-bit significand, about sqrt(eps) (2^-26 in double, 2^-12 in float), exact.
+template <class T>
+constexpr T sqrt_epsilon() noexcept {
+  T r(1);
+  for (int i = 0; i < std::numeric_limits<T>::digits / 2; ++i) r /= T(2);
+  return r;
+}
+}  // namespace detail
+
 // M(q) of a configured pose from the efforts at rates qd: tau(qd, qdd) = M qdd + h(qd) is
 // affine in qdd, so column j is (tau(qd, c e_j) - h) / c (kDof + 1 inverse-dynamics calls, h too).
 // Its rounding is eps |h| / c against |M|: with c = 1 a fast state (h grows with qd^2; a float
 // 3-RPS at 540 rad/s has |h| / |M| ~ 1e6) loses every digit of M, and a tiny robot's gravity
-// does the same at rest. So when |h| > 64 c |M| the columns are formed again at c = 2^k near
-// |h| / |M| (a power of two: the scaling is exact), at most twice more; the common state pays
-// one comparison. The fallback of families without a closed-form M, and the test oracle of
-// those with one.
+// does the same at rest. So when that rounding exceeds sqrt(eps) |M| (|h| > |M| / sqrt(eps):
+// 6.7e7 in double, 4,096 in float) the columns are formed again at c = 2^k near |h| / |M| (a
+// power of two: the scaling is exact), at most twice more. M is then good to sqrt(eps) at worst
+// and to eps |h| / |M| below the threshold, where every state of a machine is (the Carpal
+// Wrist at rest has |g| / |M| ~ 1e2, where a threshold of 64 would double its cost); such a
+// state pays one comparison. The fallback of families without a closed-form M, and the test
+// oracle of those with one.
 template <class Traits>
 Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
                                        const typename Traits::JointVector& qd, const typename Traits::Options& opt,
@@ -112,7 +125,7 @@ Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, cons
       h_max = std::max(h_max, Plain(abs(dual_value(h(i)))));
       for (int j = 0; j < Traits::kDof; ++j) m_max = std::max(m_max, Plain(abs(dual_value(M(i, j)))));
     }
-    if (!(h_max > Plain(64) * c * m_max)) break;
+    if (!(h_max * detail::sqrt_epsilon<Plain>() > c * m_max)) break;
     // M all rounding (or exactly 0) at this c: it is below eps |h| / c, so scale by at least 1 / eps.
     const Plain m_seen = std::max(m_max, std::numeric_limits<Plain>::epsilon() * h_max / c);
     int e = 0;

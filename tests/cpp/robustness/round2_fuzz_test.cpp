@@ -339,7 +339,7 @@ TEST(FuzzRegression, TimingGridStepAmongTheSubnormalsIsRefused) {
 // tau(qd, e_j) - h with |h| ~ 1e7 |M|: float kept no digit of M (the forward dynamics' M had
 // 26 on its diagonal for 14.85 and lost the circulant symmetry of the pose), and d qdd / d tau
 // was the inverse of that. The columns are now formed at a scaled acceleration c e_j
-// (core/joint_space.hpp), and M at any speed is M at rest.
+// (core/joint_space.hpp), and M at any speed is M at rest to sqrt(eps) (2.4e-4 in float) or better.
 TEST(FuzzRegression, ColumnMassMatrixOfAFastStateKeepsItsDigits) {
   using Tr = rps3::RPS3Traits<float, rps3::Actuation::Revolute>;
   rps3::RPS3Model<float> m;
@@ -358,10 +358,10 @@ TEST(FuzzRegression, ColumnMassMatrixOfAFastStateKeepsItsDigits) {
     Eigen::Matrix3f M;
     Eigen::Vector3f h;
     ASSERT_EQ(mass_matrix_and_bias<Tr>(m, cfg, qd, opt, M, h), Status::Ok) << w;
-    EXPECT_LE((M - M0).cwiseAbs().maxCoeff(), 1e-4f * M0.cwiseAbs().maxCoeff()) << w << " |h| = " << h.norm();
+    EXPECT_LE((M - M0).cwiseAbs().maxCoeff(), 4e-4f * M0.cwiseAbs().maxCoeff()) << w << " |h| = " << h.norm();
     Eigen::Matrix3f dq, dqd, dtau;
     ASSERT_EQ(forward_dynamics_derivatives<Tr>(m, q, qd, Eigen::Vector3f::Zero(), dq, dqd, dtau, opt), Status::Ok);
-    EXPECT_LE((M0 * dtau - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff(), 1e-4f) << w;
+    EXPECT_LE((M0 * dtau - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff(), 4e-4f) << w;
   }
 }
 
