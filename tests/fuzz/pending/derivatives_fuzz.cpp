@@ -6,7 +6,9 @@
 // Ok and zeroed otherwise, and, scale-free (relative to the magnitudes of the terms),
 // dtau/dqdd = M, M dqdd/dtau = I, C qd = h - g, dM/dq_k symmetric, T >= 0, and the Euler step's
 // B = dt [dt f_u; f_u] with its next state equal to the step.
+#include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "fuzz_families.hpp"
@@ -58,8 +60,6 @@ void run(Reader& in, std::uint8_t flags) {
               qdd = in.vec<S, 3>(raw, -30, 30), tau = in.vec<S, 3>(raw, -20, 20);
   const S dt = in.value<S>(raw, -1e-3, 1e-2);
   const double tol = tolerance<S>();
-  // Checks between kernel calls that each solve the forward kinematics (fuzz_families.hpp).
-  const double cross = tol + Fam::solve_tolerance(opt);
 
   // d tau / d(q, qd, qdd); the last is M.
   M3 dq, dqd, dqdd;
@@ -70,6 +70,19 @@ void run(Reader& in, std::uint8_t flags) {
   M3 M;
   const Status sm = mass_matrix<Tr>(m, q, M, opt);
   check_outputs(ok(sm), M, "mass_matrix");
+  // Checks between kernel calls that each solve the forward kinematics (fuzz_families.hpp) to a
+  // joint-space tolerance: their poses differ by up to that tolerance through J^-1, amplified
+  // near a singularity, where M's conditioning grows with J's (campaign seed 9, session 7: a
+  // fuzzed 3-RPS at a fuzzed Newton tolerance of 4.7e-5, |M| |M^-1| ~ 1e3, C qd and h - g 1.7 %
+  // apart). The Delta and the Carpal Wrist (closed-form kinematics) add nothing.
+  double amplification = 1;
+  if (Fam::solve_tolerance(opt) > 0 && ok(sm)) {
+    const Eigen::Matrix3d Md = M.template cast<double>();
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(Md);
+    amplification = lu.isInvertible() ? std::max(1.0, amax(Md) * amax(Eigen::Matrix3d(lu.inverse()))) : 1e30;
+    if (!(amplification < 1e30)) amplification = 1e30;  // finite: a zero scale times it stays 0
+  }
+  const double cross = tol + Fam::solve_tolerance(opt) * amplification;
   if (ok(st) && ok(sm)) {
     const double scale = std::max(amax(M), amax(dqdd));
     PARDYN_FUZZ_CHECK(amax(dqdd - M) <= 10 * cross * scale, "dtau/dqdd = M");
