@@ -72,12 +72,10 @@ void lagrange(const DeltaModel<S>& m, const DeltaMotion<S>& mo, const ForearmMod
 // formulations agree) and forearm model (f.s splits the forearm's weight).
 template <class S>
 void lagrange_gravity(const DeltaModel<S>& m, const DeltaPose<S>& pose, const ForearmModel<S>& f, Vec3<S>& tau) noexcept {
-  const auto& q = m.params();
-  const S platform_weight = q.mP + S(3) * q.m2 * f.s;
-  const S leg_weight = m.arm_gravity_lever() + q.m2 * (S(1) - f.s);
-  const Vec3<S> two_lambda = pose.rods_inv * (-platform_weight * m.gravity());
+  const detail::LagrangeCoefficients<S> c(m, f);  // only the two weights are read
+  const Vec3<S> two_lambda = pose.rods_inv * (-c.platform_weight * m.gravity());
   for (int i = 0; i < 3; ++i)
-    tau(i) = two_lambda(i) * pose.legs[i].lever - leg_weight * pose.legs[i].tangent.dot(m.gravity());
+    tau(i) = two_lambda(i) * pose.legs[i].lever - c.leg_weight * pose.legs[i].tangent.dot(m.gravity());
 }
 
 // The same torques from a platform state (p, pd, pdd) straight from the legs' closed form,

@@ -9,6 +9,14 @@
 namespace pardyn {
 namespace timing {
 
+// min / eps (1e-31 in float, 1e-292 in double): below it, the planner's products of a limit or
+// a grid step with the path's coefficients fall among the subnormals, where rounding is no
+// longer relative (docs/robustness.md, bug table).
+template <class S>
+inline S smallest_resolvable() noexcept {
+  return std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
+}
+
 // N actuators, P path coordinates (the task coordinates of a task-space path, the joints of a
 // joint-space one). An infinite entry is no limit.
 template <class S, int N, int P>
@@ -41,8 +49,7 @@ struct Limits {
   // (timing_fuzz, CI clone of session 5: a float path-acceleration limit of 7e-45 planned a
   // deceleration of 1.3e-44 against it). Such a limit is no limit a machine has.
   static bool resolvable(const S& v) noexcept {
-    const S tiny = std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
-    return v == S(0) || !(pardyn::detail::abs_value(v) < tiny);
+    return v == S(0) || !(pardyn::detail::abs_value(v) < smallest_resolvable<S>());
   }
 
   bool valid() const noexcept {

@@ -425,7 +425,7 @@ class TimeOptimal {
       // 8: a double path of 2.2e-307 rad at 12 points, steps of 1.9e-308, planned a deceleration
       // of 8.5e19 against a torque limit allowing 23). No grid of the scalar resolves that path
       // (EmptyPath) or that segment (NonMonotonePath: samples that repeat at its resolution).
-      const S tiny = std::numeric_limits<S>::min() / std::numeric_limits<S>::epsilon();
+      const S tiny = smallest_resolvable<S>();
       for (int i = 0; i < ng_; ++i)
         if (!((sg_[i + 1] - sg_[i]) / S(sub_) >= tiny))
           return fail(length / S(ng_ * sub_) >= tiny ? Status::NonMonotonePath : Status::EmptyPath);
