@@ -98,11 +98,16 @@ constexpr T sqrt_epsilon() noexcept {
 // 3-RPS at 540 rad/s has |h| / |M| ~ 1e6) loses every digit of M, and a tiny robot's gravity
 // does the same at rest. So when that rounding exceeds sqrt(eps) |M| (|h| > |M| / sqrt(eps):
 // 6.7e7 in double, 4,096 in float) the columns are formed again at c = 2^k near |h| / |M| (a
-// power of two: the scaling is exact), at most twice more. M is then good to sqrt(eps) at worst
-// and to eps |h| / |M| below the threshold, where every state of a machine is (the Carpal
-// Wrist at rest has |g| / |M| ~ 1e2, where a threshold of 64 would double its cost); such a
-// state pays one comparison. The fallback of families without a closed-form M, and the test
-// oracle of those with one.
+// power of two: the scaling is exact). A pass whose M is all rounding gains about 1 / eps in c,
+// so the passes end within 3 + max_exponent / (digits - 3) (9 in float, 23 in double) with M good to
+// sqrt(eps), or with c at the top of the scalar's range and M still rounding: then |h| / |M| is
+// beyond the scalar (M's torques at any resolving c would overflow) and the route returns
+// NonFiniteInput rather than an M without digits (derivatives_fuzz seed 10: a float Carpal
+// Wrist at 1.4e10 rad/s, |h| / |M| ~ 2e20, needed four passes where three were allowed). Below
+// the threshold, where every state of a machine is (the Carpal Wrist at rest has
+// |g| / |M| ~ 1e2, where a threshold of 64 would double its cost), M is good to eps |h| / |M|
+// and a state pays one comparison. The fallback of families without a closed-form M, and the
+// test oracle of those with one.
 template <class Traits>
 Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
                                        const typename Traits::JointVector& qd, const typename Traits::Options& opt,
@@ -113,7 +118,11 @@ Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, cons
   V col;
   Status st = Traits::efforts(model, cfg, qd, V::Zero(), opt, h);
   Plain c(1), inv_c(1);
-  for (int pass = 0; pass < 3 && ok(st); ++pass) {
+  // c gains about 1 / eps per pass while M is rounding (2^21 or more: the rounding of col - h is a
+  // few ulps of h), so these passes reach the top of the range (2^126 in float, 2^1022 in double).
+  constexpr int kMaxPasses = 3 + std::numeric_limits<Plain>::max_exponent / (std::numeric_limits<Plain>::digits - 3);
+  bool resolved = false;
+  for (int pass = 0; pass < kMaxPasses && ok(st); ++pass) {
     for (int j = 0; j < Traits::kDof && ok(st); ++j) {
       st = Traits::efforts(model, cfg, qd, V::Unit(j) * S(c), opt, col);
       M.col(j) = (col - h) * S(inv_c);
@@ -125,7 +134,10 @@ Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, cons
       h_max = std::max(h_max, Plain(abs(dual_value(h(i)))));
       for (int j = 0; j < Traits::kDof; ++j) m_max = std::max(m_max, Plain(abs(dual_value(M(i, j)))));
     }
-    if (!(h_max * detail::sqrt_epsilon<Plain>() > c * m_max)) break;
+    if (!(h_max * detail::sqrt_epsilon<Plain>() > c * m_max)) {
+      resolved = true;
+      break;
+    }
     // M all rounding (or exactly 0) at this c: it is below eps |h| / c, so scale by at least 1 / eps.
     const Plain m_seen = std::max(m_max, std::numeric_limits<Plain>::epsilon() * h_max / c);
     int e = 0;
@@ -135,6 +147,7 @@ Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, cons
     c = next;
     inv_c = Plain(1) / next;
   }
+  if (ok(st) && !resolved) st = Status::NonFiniteInput;  // |h| / |M| beyond the scalar: no digit of M
   if (!ok(st)) {
     M.setZero();
     h.setZero();

@@ -365,4 +365,87 @@ TEST(FuzzRegression, ColumnMassMatrixOfAFastStateKeepsItsDigits) {
   }
 }
 
+// derivatives_fuzz (session 7, campaign seed 10, 11,778 executions): a float Carpal Wrist (the
+// prototype, Lagrange) at qd = (0, 1.4e10, 1.4e10) rad/s, |h| / |M| ~ 2e20. The column route's
+// rescaling gains about 1 / eps per pass and stopped after three passes, at c ~ 7e13, where the
+// rounding eps |h| / c was still 30 % of M; forward_dynamics returned Ok with that M. The passes
+// now go on until M is resolved to sqrt(eps) or c is at the top of the scalar's range.
+TEST(FuzzRegression, ColumnMassMatrixOfAVeryFastCarpalWristKeepsItsDigits) {
+  using Tr = carpal::CarpalTraits<float>;
+  carpal::CarpalModel<float> m;
+  ASSERT_EQ(carpal::CarpalModel<float>::create(carpal::canfield1997_prototype<float>(), m), Status::Ok);
+  carpal::DynamicsOptions<float> opt;
+  opt.method = carpal::Method::Lagrange;
+  const Eigen::Vector3f q(2.0f, 2.1f, 1.9f);
+  Eigen::Matrix3f M0;
+  ASSERT_EQ(mass_matrix<Tr>(m, q, M0, opt), Status::Ok);
+  Tr::Configuration cfg;
+  ASSERT_EQ(Tr::configure(m, q, cfg, opt), Status::Ok);
+  for (const float w : {1e3f, 1e6f, 1e8f, 1.4e10f, 1e12f}) {  // at 1e14 the Lagrange terms overflow
+    const Eigen::Vector3f qd(0, w, w);
+    Eigen::Matrix3f M;
+    Eigen::Vector3f h;
+    ASSERT_EQ(mass_matrix_and_bias<Tr>(m, cfg, qd, opt, M, h), Status::Ok) << w;
+    EXPECT_LE((M - M0).cwiseAbs().maxCoeff(), 4e-4f * M0.cwiseAbs().maxCoeff())
+        << w << " |h| / |M| = " << h.cwiseAbs().maxCoeff() / M0.cwiseAbs().maxCoeff();
+    Eigen::Vector3f qdd;
+    ASSERT_EQ(forward_dynamics<Tr>(m, q, qd, h, qdd, opt), Status::Ok) << w;  // tau = h: at rest in qdd
+    EXPECT_LE(qdd.cwiseAbs().maxCoeff(), 1e-3f) << w;
+  }
+}
+
+// The same route on a robot whose |h| / |M| is beyond the scalar: an affine test family
+// tau = M qdd + h with M = mu I and h = (eta, -eta). Resolving M needs columns at
+// c ~ sqrt(eps) eta / mu; where that passes the top of the range (2^126 in float) no scaling
+// keeps a digit of M, and the route refuses with NonFiniteInput, outputs zeroed.
+template <class S>
+struct AffineTestTraits {
+  using Scalar = S;
+  static constexpr int kDof = 2;
+  struct Model {
+    S mu, eta;
+  };
+  struct Options {};
+  using JointVector = Eigen::Matrix<S, 2, 1>;
+  struct Configuration {};
+  static Status configure(const Model&, const JointVector&, Configuration&, const Options&) noexcept { return Status::Ok; }
+  static Status efforts(const Model& m, const Configuration&, const JointVector&, const JointVector& qdd,
+                        const Options&, JointVector& tau) noexcept {
+    tau = m.mu * qdd + JointVector(m.eta, -m.eta);
+    return Status::Ok;
+  }
+};
+
+template <class S>
+void expect_affine_column_route(S mu, S eta, bool resolvable) {
+  using Tr = AffineTestTraits<S>;
+  const typename Tr::Model m{mu, eta};
+  typename Tr::Configuration cfg;
+  Eigen::Matrix<S, 2, 2> M = Eigen::Matrix<S, 2, 2>::Constant(S(7));
+  typename Tr::JointVector h = Tr::JointVector::Constant(S(7));
+  const Status st = mass_matrix_and_bias_by_columns<Tr>(m, cfg, Tr::JointVector::Zero(), {}, M, h);
+  if (resolvable) {
+    ASSERT_EQ(st, Status::Ok) << mu << " " << eta;
+    EXPECT_LE((M - mu * Eigen::Matrix<S, 2, 2>::Identity()).cwiseAbs().maxCoeff(),
+              4 * std::sqrt(std::numeric_limits<S>::epsilon()) * mu)
+        << mu << " " << eta;
+    EXPECT_EQ(h(0), eta);
+  } else {
+    EXPECT_EQ(st, Status::NonFiniteInput) << mu << " " << eta;
+    EXPECT_TRUE(M.isZero(0));
+    EXPECT_TRUE(h.isZero(0));
+  }
+}
+
+TEST(FuzzRegression, ColumnMassMatrixBeyondTheScalarIsRefused) {
+  expect_affine_column_route<float>(1.0f, 1e3f, true);
+  expect_affine_column_route<float>(1e-10f, 1e10f, true);    // |h| / |M| = 1e20: four passes
+  expect_affine_column_route<float>(1e-30f, 1e8f, true);     // 1e38, c ~ 2.4e34
+  expect_affine_column_route<float>(1e-30f, 1e30f, false);   // 1e60
+  expect_affine_column_route<float>(1e-38f, 3e38f, false);   // 3e76, M subnormal
+  expect_affine_column_route<double>(1.0, 1e3, true);
+  expect_affine_column_route<double>(1e-100, 1e100, true);   // 1e200: nine passes
+  expect_affine_column_route<double>(1e-150, 1e150, true);   // 1e300, c ~ 1.5e292
+  expect_affine_column_route<double>(1e-200, 1e200, false);  // 1e400
+}
 }  // namespace
