@@ -128,22 +128,27 @@ Status mass_matrix_and_bias_by_columns(const typename Traits::Model& model, cons
       M.col(j) = (col - h) * S(inv_c);
     }
     if (!ok(st)) break;
-    Plain h_max(0), m_max(0);
+    Plain h_max(0), m_max(0), asym(0);
     using std::abs;
     for (int i = 0; i < Traits::kDof; ++i) {
       h_max = std::max(h_max, Plain(abs(dual_value(h(i)))));
-      for (int j = 0; j < Traits::kDof; ++j) m_max = std::max(m_max, Plain(abs(dual_value(M(i, j)))));
+      for (int j = 0; j < Traits::kDof; ++j) {
+        m_max = std::max(m_max, Plain(abs(dual_value(M(i, j)))));
+        if (j > i) asym = std::max(asym, Plain(abs(dual_value(M(i, j)) - dual_value(M(j, i)))));
+      }
     }
-    if (!(h_max * detail::sqrt_epsilon<Plain>() > c * m_max)) {
-      resolved = true;
-      break;
-    }
+    // Two estimates of the columns' rounding: eps |h| / c, and the asymmetry of M (columns i
+    // and j round independently), which also sees the cancellation inside the efforts, up to
+    // 200 |h| near a singular pose (derivatives_fuzz seed 11: a double Carpal Wrist at
+    // 8,600 rad/s, |h| / |M| = 5e7, just below the first test, had M 2.4e-6 off).
+    resolved = !(h_max * detail::sqrt_epsilon<Plain>() > c * m_max);
+    if (resolved && !(asym > detail::sqrt_epsilon<Plain>() * m_max)) break;
     // M all rounding (or exactly 0) at this c: it is below eps |h| / c, so scale by at least 1 / eps.
     const Plain m_seen = std::max(m_max, std::numeric_limits<Plain>::epsilon() * h_max / c);
     int e = 0;
     std::frexp(h_max / m_seen, &e);  // h_max / m_seen < 2^e
     const Plain next = std::ldexp(Plain(1), std::min(e, std::numeric_limits<Plain>::max_exponent - 2));
-    if (!(next > c)) break;  // as far as the scalar goes
+    if (!(next > c)) break;  // as far as the scalar goes (or c is already above |h| / |M|)
     c = next;
     inv_c = Plain(1) / next;
   }

@@ -448,4 +448,33 @@ TEST(FuzzRegression, ColumnMassMatrixBeyondTheScalarIsRefused) {
   expect_affine_column_route<double>(1e-150, 1e150, true);   // 1e300, c ~ 1.5e292
   expect_affine_column_route<double>(1e-200, 1e200, false);  // 1e400
 }
+// derivatives_fuzz (session 8, campaign seed 11, 35,825 executions): a double Carpal Wrist with
+// its singularity tests off, a leg at 0 rad (outside its workspace, near a singular pose), at
+// qd = (-2, -8,578, -8,578) rad/s. |h| / |M| = 5.2e7 is just below the column route's test
+// (6.7e7), but the efforts cancel terms up to 200 |h| there, and M came out 2.4e-6 off (M dqdd/dtau
+// was 1.3e-6 from I). The asymmetry of the columns now triggers the rescaling too: M to sqrt(eps).
+TEST(FuzzRegression, ColumnMassMatrixSeesTheCancellationInsideTheEfforts) {
+  using Tr = carpal::CarpalTraits<double>;
+  carpal::CarpalModel<double> m;
+  ASSERT_EQ(carpal::CarpalModel<double>::create(carpal::canfield1997_prototype<double>(), m), Status::Ok);
+  for (const auto method : {carpal::Method::VirtualWork, carpal::Method::Lagrange}) {
+    carpal::DynamicsOptions<double> opt;
+    opt.method = method;
+    opt.tol.min_serial = opt.tol.min_parallel = opt.tol.min_normal_z = -1;  // the singularity tests off
+    const Eigen::Vector3d q(0, 2, 2);
+    Eigen::Matrix3d M0;
+    ASSERT_EQ(mass_matrix<Tr>(m, q, M0, opt), Status::Ok);
+    Tr::Configuration cfg;
+    ASSERT_EQ(Tr::configure(m, q, cfg, opt), Status::Ok);
+    for (const double w : {1e2, 1e3, 4e3, 8577.51, 1.2e4, 1e5}) {
+      const Eigen::Vector3d qd(-2, -w, -w);
+      Eigen::Matrix3d M;
+      Eigen::Vector3d h;
+      ASSERT_EQ(mass_matrix_and_bias<Tr>(m, cfg, qd, opt, M, h), Status::Ok) << w;
+      EXPECT_LE((M - M0).cwiseAbs().maxCoeff(), 1.5e-8 * M0.cwiseAbs().maxCoeff())
+          << int(method) << " " << w << " |h| / |M| = " << h.cwiseAbs().maxCoeff() / M0.cwiseAbs().maxCoeff();
+    }
+  }
+}
+
 }  // namespace
