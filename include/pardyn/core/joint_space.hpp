@@ -97,7 +97,8 @@ constexpr T sqrt_epsilon() noexcept {
 // Its rounding is eps |h| / c against |M|: with c = 1 a fast state (h grows with qd^2; a float
 // 3-RPS at 540 rad/s has |h| / |M| ~ 1e6) loses every digit of M, and a tiny robot's gravity
 // does the same at rest. So when that rounding exceeds sqrt(eps) |M| (|h| > |M| / sqrt(eps):
-// 6.7e7 in double, 4,096 in float) the columns are formed again at c = 2^k near |h| / |M| (a
+// 6.7e7 in double, 4,096 in float), or when M's asymmetry does (the efforts' own cancellation,
+// which eps |h| does not see), the columns are formed again at c = 2^k near |h| / |M| (a
 // power of two: the scaling is exact). A pass whose M is all rounding gains about 1 / eps in c,
 // so the passes end within 3 + max_exponent / (digits - 3) (9 in float, 23 in double) with M good to
 // sqrt(eps), or with c at the top of the scalar's range and M still rounding: then |h| / |M| is
