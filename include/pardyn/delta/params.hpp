@@ -73,12 +73,17 @@ class DeltaModel {
     // The rods n_i = P_i - E_i are differences of points of the robot's size, rounded to
     // eps * size absolutely: a forearm below 64 eps of the largest length has fewer than six
     // correct bits left in them. delta_fuzz, float: R = L = 6e16 m, l = 4e-14 m gave rods
-    // 3.8e11 m long and a parallel measure of inf.
+    // 3.8e11 m long and a parallel measure of inf. The same for the upper arm: the elbows are
+    // the axes' points plus L times the arm's direction, and the arm's gravity lever is
+    // m1 c1 / L (derivatives_fuzz seed 12, double: L = 5.0e-322 m, a subnormal, in a robot of
+    // 1.9e185 m; its products rounded among the subnormals and the Lagrange route's gravity and
+    // the closed form's were 3.8e-4 apart).
     S size = p.R;
     if (p.r > size) size = p.r;
     if (p.L > size) size = p.L;
     if (p.l > size) size = p.l;
-    const bool resolvable = p.l > S(64) * S(Eigen::NumTraits<S>::epsilon()) * size;
+    const S precision = S(64) * S(Eigen::NumTraits<S>::epsilon()) * size;
+    const bool resolvable = p.l > precision && p.L > precision;
     if (!lengths || !masses || !workspace || !spread || !resolvable || !(p.g0 >= S(0))) return Status::InvalidParameters;
     out.p_ = p;
     for (int i = 0; i < 3; ++i) {

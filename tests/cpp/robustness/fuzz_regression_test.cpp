@@ -322,6 +322,37 @@ TEST(FuzzRegression, DeltaForearmBelowTheRobotsPrecisionIsInvalid) {
   EXPECT_EQ(delta::DeltaModel<float>::create(q, m), Status::Ok);
 }
 
+// The same for the upper arm (derivatives_fuzz, session 8, campaign seed 12, 24,600 executions):
+// a double robot of 1.9e185 m with L = 5.0e-322 m, a subnormal. The elbows are the axes' points
+// plus L times the arm's direction and the arm's gravity lever is m1 c1 / L; their products
+// rounded among the subnormals, and gravity_torques (closed form) and the efforts at rest were
+// 3.8e-4 apart. create refuses an upper arm under 64 eps of the largest length.
+TEST(FuzzRegression, DeltaUpperArmBelowTheRobotsPrecisionIsInvalid) {
+  delta::DeltaParams<double> qd = delta::brinker2015<double>();
+  qd.R = 1.8715975021959975e185;
+  qd.r = 1.9035985662552932e185;
+  qd.L = 5.0394695875807148e-322;
+  qd.l = 1.9037977430025223e185;
+  qd.m1 = 1.6578268992417401e-316;
+  delta::DeltaModel<double> md;
+  EXPECT_EQ(delta::DeltaModel<double>::create(qd, md), Status::InvalidParameters);
+  qd.L = 1e-300;  // a normal length, still far below the robot's precision (E = the axis point)
+  EXPECT_EQ(delta::DeltaModel<double>::create(qd, md), Status::InvalidParameters);
+  qd = delta::brinker2015<double>();
+  qd.L = 1e-9 * qd.R;  // resolvable in double (1e-9 > 64 eps), not in float
+  qd.R = qd.r + 0.6 * qd.l;  // the platform 0.8 l below the base, whatever theta
+  ASSERT_EQ(delta::DeltaModel<double>::create(qd, md), Status::Ok);
+  Vec3<double> g, h;
+  ASSERT_EQ(gravity_torques<delta::DeltaTraits<double>>(md, Vec3<double>(0.1, 0.2, 0.3), g), Status::Ok);
+  ASSERT_EQ(bias<delta::DeltaTraits<double>>(md, Vec3<double>(0.1, 0.2, 0.3), Vec3<double>::Zero().eval(), h), Status::Ok);
+  EXPECT_LE((g - h).cwiseAbs().maxCoeff(), 1e-9 * g.cwiseAbs().maxCoeff());
+  delta::DeltaParams<float> q = delta::brinker2015<float>();
+  q.L = 1e-9f * q.R;
+  q.R = q.r + 0.6f * q.l;
+  delta::DeltaModel<float> m;
+  EXPECT_EQ(delta::DeltaModel<float>::create(q, m), Status::InvalidParameters);
+}
+
 // Two legs at nearly one azimuth are a parallel singularity that the triangle's angle test did
 // not see: it is relative to each edge, and the short edge's square was subnormal in float
 // (delta_fuzz seed 6: azimuths 3.1e-38 and 4.2e-22 rad, theta = 0, FK Ok with leg 2's closure
