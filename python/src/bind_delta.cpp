@@ -4,7 +4,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <string>
 
 #include "pardyn/delta/derivatives.hpp"
@@ -198,6 +201,14 @@ PyDelta make_delta(py::object R, py::object r, py::object L, py::object l, py::o
   if (!pardyn::ok(st)) {
     if (!(p.L + p.l > std::abs(p.R - p.r)))
       throw py::value_error("Delta: no workspace: L + l must exceed |R - r|");
+    // create's resolvability rule (delta/params.hpp): an arm or forearm under 64 eps of the
+    // largest length is below the robot's precision.
+    const double size = std::max({p.R, p.r, p.L, p.l}), precision = 64 * std::numeric_limits<double>::epsilon() * size;
+    for (const auto& [name, value] : {std::pair<const char*, double>{"L", p.L}, {"l", p.l}})
+      if (!(value > precision))
+        throw py::value_error(std::string("Delta: ") + name + " = " + py::str(py::float_(value)).cast<std::string>() +
+                              " is below the robot's precision: it must exceed 64 eps (1.4e-14) of the largest length, " +
+                              py::str(py::float_(size)).cast<std::string>());
     throw py::value_error("Delta: gamma: the three leg azimuths must be distinct (" +
                           std::string(pardyn::to_string(st)) + ")");
   }

@@ -74,6 +74,7 @@ def test_with_payload(brinker):
     ("Im", -1.0, "Im must be >= 0"), ("mE", -1.0, "mE must be >= 0"), ("g", -9.81, "g must be >= 0"),
     ("gamma", [0, 0, 0], "gamma"), ("gamma", [0, 1], "gamma must be three numbers"),
     ("l", 0.05, "no workspace"),
+    ("L", 1e-16, "L = 1e-16 is below the robot's precision"), ("l", 1e-17, "l = 1e-17 is below the robot's precision"),
 ])
 def test_invalid_parameters_raise_at_construction(field, value, words):
     kw = dict(R=0.2, r=0.07, L=0.35, l=0.9, m1=0.65, m2=0.375, mP=2.5)
