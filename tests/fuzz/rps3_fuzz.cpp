@@ -87,7 +87,9 @@ void run(Reader& in, std::uint8_t flags) {
   check_outputs(ok(fk), pose.x, "forward_kinematics");
   if (ok(fk)) {
     const Vec3<S>& qq = joints(pose, a);
-    const double err = (qq.template cast<double>() - q.template cast<double>()).cwiseAbs().maxCoeff();
+    // In the joints' units (rad; l0 for the prismatic scheme), as the Newton stop is.
+    const double unit = a == Actuation::Prismatic ? double(m.params().l0) : 1.0;
+    const double err = (qq.template cast<double>() - q.template cast<double>()).cwiseAbs().maxCoeff() / unit;
     PARDYN_FUZZ_CHECK(err <= 10 * double(opt.fk.tolerance) + tolerance<S>() * 1e-2, "q(FK(q)) = q");
   }
   st = motion_from_joints(m, a, q, qd, qdd, seed, mo, opt.fk, opt.tol);

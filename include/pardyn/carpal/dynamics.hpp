@@ -68,7 +68,7 @@ struct CarpalTraits {
     mo.thetad = thetad;
     mo.thetadd = thetadd;
     normal_velocity(pose, thetad, mo.sd);
-    normal_acceleration(pose, mo.sd, thetad, thetadd, mo.sdd);
+    normal_acceleration(pose, m.params().l, mo.sd, thetad, thetadd, mo.sdd);
     plate_motion(mo);
     return virtual_work(m, mo, tau);
   }

@@ -38,20 +38,27 @@ Energy<T> energy(const CarpalModel<S>& m, const Vec3<T>& th, const Vec3<T>& thd)
   const CarpalParams<S>& q = m.params();
   const T l = T(q.l), two = T(2), half = T(0.5);
   const Vec3<T> g = detail::lift<T>(q.gravity);
-  Vec3<T> node[3], noded[3], arm[3], armd[3], joint[3], axis[3];
+  // The midplane in units of l: its normal from the node triangle's edges over l. Formed in
+  // metres, |a x b|^2 ~ l^4 underflowed (overflowed) in float for l below (above) ~1e-9.5 m and
+  // the Lagrangian was refused as non-finite (a wrist of 7e-22 m, round2_fuzz_test).
+  const T inv_l = T(S(1) / q.l);
+  Vec3<T> node[3], noded[3], arm[3], armd[3], unit_arm[3], unit_armd[3], joint[3], axis[3];
   for (int i = 0; i < 3; ++i) {
     const Vec3<T> e = detail::lift<T>(m.e(i));
     joint[i] = detail::lift<T>(m.joint(i));
     axis[i] = detail::lift<T>(m.u(i));
     const T c = cos(th(i)), s = sin(th(i));
-    arm[i] = Vec3<T>(-l * c * e.x(), -l * c * e.y(), l * s);
-    armd[i] = Vec3<T>(l * s * e.x(), l * s * e.y(), l * c) * thd(i);
+    unit_arm[i] = Vec3<T>(-c * e.x(), -c * e.y(), s);
+    unit_armd[i] = Vec3<T>(s * e.x(), s * e.y(), c) * thd(i);
+    arm[i] = unit_arm[i] * l;
+    armd[i] = unit_armd[i] * l;
     node[i] = joint[i] + arm[i];
     noded[i] = armd[i];
   }
   // Midplane: normal, its rate, height and its rate.
-  const Vec3<T> a = node[1] - node[0], b = node[2] - node[1];
-  const Vec3<T> ad = noded[1] - noded[0], bd = noded[2] - noded[1];
+  const Vec3<T> a = (joint[1] - joint[0]) * inv_l + (unit_arm[1] - unit_arm[0]);
+  const Vec3<T> b = (joint[2] - joint[1]) * inv_l + (unit_arm[2] - unit_arm[1]);
+  const Vec3<T> ad = unit_armd[1] - unit_armd[0], bd = unit_armd[2] - unit_armd[1];
   Vec3<T> n = a.cross(b), nd = ad.cross(b) + a.cross(bd);
   if (n.z() < T(0)) { n = -n; nd = -nd; }
   const T len = sqrt(n.squaredNorm());
@@ -65,6 +72,11 @@ Energy<T> energy(const CarpalModel<S>& m, const Vec3<T>& th, const Vec3<T>& thd)
   };
   const auto reflect = [&](const Vec3<T>& x) -> Vec3<T> { return x - two * N * N.dot(x); };
   const Vec3<T> w_plate = two * N.cross(Nd);
+  // 1/2 m |v|^2 as (m |v / l|^2) l^2: |v|^2 ~ l^2 thd^2 leaves float's range for a similar wrist
+  // of l ~ 1e-15 m (1e15 m) at 1e-10 rad/s (1e5 rad/s), where m |v|^2 does not.
+  const auto translational = [&](const T& mass, const Vec3<T>& v) -> T {
+    return half * (mass * l) * ((v * inv_l).squaredNorm() * l);
+  };
   Energy<T> E;
   // Tool: r_G = 2 h N + R G with R = Q diag(1, 1, -1), so R G = Q (G_1, G_2, -G_3).
   {
@@ -80,7 +92,7 @@ Energy<T> energy(const CarpalModel<S>& m, const Vec3<T>& th, const Vec3<T>& thd)
     for (int r0 = 0; r0 < 3; ++r0)
       for (int c0 = 0; c0 < 3; ++c0) I(r0, c0) = T(q.tool_inertia(r0, c0));
     const T mt = T(q.tool_mass);
-    E.kinetic += half * mt * v.squaredNorm() + half * wD.dot(I * wD);
+    E.kinetic += translational(mt, v) + half * wD.dot(I * wD);
     E.potential -= mt * g.dot(r);
   }
   if (!m.has_legs()) return E;
@@ -88,17 +100,17 @@ Energy<T> energy(const CarpalModel<S>& m, const Vec3<T>& th, const Vec3<T>& thd)
   const LegInertia<S>& D = q.distal_leg;
   const Vec3<T> IB = detail::lift<T>(B.inertia), ID = detail::lift<T>(D.inertia);
   for (int i = 0; i < 3; ++i) {
-    const Vec3<T> along = arm[i] / l;
+    const Vec3<T>& along = unit_arm[i];
     const Vec3<T> triad[3] = {along, axis[i], along.cross(axis[i])};
     // Base leg: rotates about u_i at rate thd_i; rotor on the same axis.
     const Vec3<T> rB = joint[i] + along * T(B.com);
     const Vec3<T> vB = armd[i] * (T(B.com) / l);
     const Vec3<T> wB = axis[i] * thd(i);
-    E.kinetic += half * T(B.mass) * vB.squaredNorm() + half * wB.dot(detail::triad_inertia_times(IB, triad, wB)) +
+    E.kinetic += translational(T(B.mass), vB) + half * wB.dot(detail::triad_inertia_times(IB, triad, wB)) +
                  half * T(q.rotor_inertia) * thd(i) * thd(i);
     E.potential -= T(B.mass) * g.dot(rB);
     // Midplane bearing.
-    E.kinetic += half * T(q.node_mass) * noded[i].squaredNorm();
+    E.kinetic += translational(T(q.node_mass), noded[i]);
     E.potential -= T(q.node_mass) * g.dot(node[i]);
     // Distal leg: the mirror image of a base-side body with the distal inertia.
     const Vec3<T> rd = joint[i] + along * T(D.com);
@@ -107,7 +119,7 @@ Energy<T> energy(const CarpalModel<S>& m, const Vec3<T>& th, const Vec3<T>& thd)
     const Vec3<T> vD = mirror_rate(rd, rdd);
     const Vec3<T> wD = w_plate - reflect(wB);
     const Vec3<T> mtriad[3] = {reflect(triad[0]), reflect(triad[1]), reflect(triad[2])};
-    E.kinetic += half * T(D.mass) * vD.squaredNorm() + half * wD.dot(detail::triad_inertia_times(ID, mtriad, wD));
+    E.kinetic += translational(T(D.mass), vD) + half * wD.dot(detail::triad_inertia_times(ID, mtriad, wD));
     E.potential -= T(D.mass) * g.dot(rD);
   }
   return E;

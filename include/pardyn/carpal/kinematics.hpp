@@ -130,13 +130,18 @@ Status finite_pose_or_reset(CarpalPose<S>& pose) noexcept {
   return Status::Singular;
 }
 
-// Velocity-product term of the second time derivative of g_i (docs/carpal.md, "Accelerations").
+// Velocity-product term of the second time derivative of g_i (docs/carpal.md, "Accelerations"),
+// in units of l: every length over l and the plunge rate as p_d' / l. Formed in metres, a tiny
+// wrist's terms l thd^2 underflowed (derivatives_fuzz seed 13: a float wrist of l = 3.4e-38 m at
+// thd ~ 3e-10 rad/s, l thd^2 ~ 3e-57, below float's subnormals), and with them the rotation of
+// the distal plate that dominates its bias: h - g came out 1e6 times too small.
 template <class S>
-S closure_bias(const CarpalPose<S>& pose, int i, const In3<S>& Nd, const S& pd, const S& thetad) noexcept {
+S closure_bias_per_length(const CarpalPose<S>& pose, int i, const In3<S>& Nd, const S& pd_per_l, const S& thetad,
+                          const S& inv_l) noexcept {
   const LegPose<S>& leg = pose.legs[i];
   const S kappa = -Nd.squaredNorm() / pose.normal.z();  // d^2 N_3/dt^2 at zero s acceleration
-  return kappa * (leg.node.z() - pose.plunge) + S(2) * thetad * Nd.dot(leg.tangent) -
-         thetad * thetad * pose.normal.dot(leg.arm) - S(2) * pd * Nd.z();
+  return kappa * ((leg.node.z() - pose.plunge) * inv_l) + S(2) * thetad * Nd.dot(leg.tangent * inv_l) -
+         thetad * thetad * pose.normal.dot(leg.arm * inv_l) - S(2) * pd_per_l * Nd.z();
 }
 
 }  // namespace detail
@@ -307,31 +312,47 @@ void normal_velocity(const CarpalPose<S>& pose, const In3<S>& thetad, Vec3<S>& s
   sd = pose.J * thetad;
 }
 
-// thd_i = -(G_s sd)_i / lever_i: the inverse velocity problem is diagonal.
+// thd_i = -(G_s sd)_i / lever_i: the inverse velocity problem is diagonal. In units of l, as
+// normal_acceleration: G_s sd ~ l thd underflowed in float for a wrist of 3.4e-38 m.
 template <class S>
-void joint_velocity(const CarpalPose<S>& pose, const In3<S>& sd, Vec3<S>& thetad) noexcept {
-  const Vec3<S> r = pose.G_s * sd;
-  for (int i = 0; i < 3; ++i) thetad(i) = -r(i) / pose.legs[i].lever;
+void joint_velocity(const CarpalPose<S>& pose, const S& l, const In3<S>& sd, Vec3<S>& thetad) noexcept {
+  const S inv_l = S(1) / l;
+  const Vec3<S> r = (pose.G_s * inv_l) * sd;
+  for (int i = 0; i < 3; ++i) thetad(i) = -r(i) / (pose.legs[i].lever * inv_l);
 }
 
-// G_s sdd + diag(lever) thdd + gamma = 0, gamma the velocity-product term.
+// G_s sdd + diag(lever) thdd + gamma = 0, gamma the velocity-product term, solved in units of
+// the leg length l (closure_bias_per_length): sdd = -(l G_s^-1) (rhs / l). sd must be J thd; its
+// plunge rate p_d' = l (J / l) thd is taken from thd as p_d' / l, which does not underflow where
+// p_d' itself does (a wrist of 3.4e-38 m in float).
 template <class S>
-void normal_acceleration(const CarpalPose<S>& pose, const In3<S>& sd, const In3<S>& thetad,
+void normal_acceleration(const CarpalPose<S>& pose, const S& l, const In3<S>& sd, const In3<S>& thetad,
                          const In3<S>& thetadd, Vec3<S>& sdd) noexcept {
+  const S inv_l = S(1) / l;
   const Vec3<S> Nd = pose.dN_ds * sd;
+  Vec3<S> lever_per_l;
+  S pd_per_l = S(0);
+  for (int i = 0; i < 3; ++i) {
+    lever_per_l(i) = pose.legs[i].lever * inv_l;
+    pd_per_l -= pose.G_s_inv(2, i) * lever_per_l(i) * thetad(i);  // (J / l) thd, J = -G_s^-1 diag(lever)
+  }
   Vec3<S> rhs;
   for (int i = 0; i < 3; ++i)
-    rhs(i) = pose.legs[i].lever * thetadd(i) + detail::closure_bias(pose, i, Nd, sd.z(), thetad(i));
-  sdd = -(pose.G_s_inv * rhs);
+    rhs(i) = lever_per_l(i) * thetadd(i) + detail::closure_bias_per_length(pose, i, Nd, pd_per_l, thetad(i), inv_l);
+  sdd = -((pose.G_s_inv * l) * rhs);
 }
 
+// The inverse problem, in units of l as above: thdd_i = -((G_s / l) sdd + gamma / l)_i / (lever_i / l).
 template <class S>
-void joint_acceleration(const CarpalPose<S>& pose, const In3<S>& sd, const In3<S>& sdd, const In3<S>& thetad,
-                        Vec3<S>& thetadd) noexcept {
+void joint_acceleration(const CarpalPose<S>& pose, const S& l, const In3<S>& sd, const In3<S>& sdd,
+                        const In3<S>& thetad, Vec3<S>& thetadd) noexcept {
+  const S inv_l = S(1) / l;
   const Vec3<S> Nd = pose.dN_ds * sd;
-  const Vec3<S> r = pose.G_s * sdd;
+  const Vec3<S> r = (pose.G_s * inv_l) * sdd;
+  const S pd_per_l = sd.z() * inv_l;
   for (int i = 0; i < 3; ++i)
-    thetadd(i) = -(r(i) + detail::closure_bias(pose, i, Nd, sd.z(), thetad(i))) / pose.legs[i].lever;
+    thetadd(i) = -(r(i) + detail::closure_bias_per_length(pose, i, Nd, pd_per_l, thetad(i), inv_l)) /
+                 (pose.legs[i].lever * inv_l);
 }
 
 // Tool-space rates (alpha, beta, p_d) to s rates; defined for every beta (signed).
@@ -411,7 +432,7 @@ Status motion_from_joints(const CarpalModel<S>& m, const In3<S>& theta, const In
   mo.thetad = thetad;
   mo.thetadd = thetadd;
   normal_velocity(mo.pose, thetad, mo.sd);
-  normal_acceleration(mo.pose, mo.sd, thetad, thetadd, mo.sdd);
+  normal_acceleration(mo.pose, m.params().l, mo.sd, thetad, thetadd, mo.sdd);
   plate_motion(mo);
   return finite_or_reset(mo);
 }
@@ -426,8 +447,8 @@ Status motion_from_tool(const CarpalModel<S>& m, const In3<S>& x, const In3<S>& 
   if (ok(st)) st = factorize(m, mo.pose, tol);
   if (!ok(st)) { mo = CarpalMotion<S>(); return st; }
   normal_rates_from_tool(x, xd, xdd, mo.sd, mo.sdd);
-  joint_velocity(mo.pose, mo.sd, mo.thetad);
-  joint_acceleration(mo.pose, mo.sd, mo.sdd, mo.thetad, mo.thetadd);
+  joint_velocity(mo.pose, m.params().l, mo.sd, mo.thetad);
+  joint_acceleration(mo.pose, m.params().l, mo.sd, mo.sdd, mo.thetad, mo.thetadd);
   plate_motion(mo);
   return finite_or_reset(mo);
 }

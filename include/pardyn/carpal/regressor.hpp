@@ -284,7 +284,7 @@ Status regressor_joint(const CarpalModel<S>& m, const In3<S>& theta, const In3<S
   mo.thetad = thetad;
   mo.thetadd = thetadd;
   normal_velocity(mo.pose, thetad, mo.sd);
-  normal_acceleration(mo.pose, mo.sd, thetad, thetadd, mo.sdd);
+  normal_acceleration(mo.pose, m.params().l, mo.sd, thetad, thetadd, mo.sdd);
   plate_motion(mo);
   detail::fill_regressor(m, mo, Y);
   return pardyn::detail::finite_or_zero(Y);

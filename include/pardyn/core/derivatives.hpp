@@ -12,12 +12,12 @@
 //   kinetic_energy: T = 1/2 qd^T M(q) qd.
 // A family opts in by specializing ScalarRebind (its traits, model and options in another
 // scalar); delta/, rps3/ and carpal/derivatives.hpp do.
-#include <Eigen/Cholesky>
 #include <type_traits>
 #include <utility>
 
 #include "pardyn/core/dual.hpp"
 #include "pardyn/core/joint_space.hpp"
+#include "pardyn/core/linear_solve.hpp"
 
 namespace pardyn {
 
@@ -188,18 +188,17 @@ template <class Traits>
 Status forward_dynamics_factored(const typename Traits::Model& model, const JointVectorOf<Traits>& q,
                                  const JointVectorOf<Traits>& qd, const JointVectorOf<Traits>& tau,
                                  const typename Traits::Options& opt, JointVectorOf<Traits>& qdd,
-                                 JointMatrix<Traits>& M, Eigen::LLT<JointMatrix<Traits>>& llt,
+                                 JointMatrix<Traits>& M, SmallCholesky<typename Traits::Scalar, Traits::kDof>& llt,
                                  typename Traits::Configuration& cfg) noexcept {
   Status st = configure_checked<Traits>(model, q, cfg, opt);
   if (ok(st) && !(all_finite(qd) && all_finite(tau))) st = Status::NonFiniteInput;
   JointVectorOf<Traits> h;
   if (ok(st)) st = mass_matrix_and_bias<Traits>(model, cfg, qd, opt, M, h);
   if (ok(st)) {
-    llt.compute(M);
-    if (llt.info() != Eigen::Success) st = Status::Singular;
+    if (!llt.compute(M)) st = Status::Singular;
   }
   if (ok(st)) {
-    qdd = llt.solve(tau - h);
+    qdd = llt.solve(JointVectorOf<Traits>(tau - h));
     if (!all_finite(qdd)) st = Status::Singular;
   }
   if (!ok(st)) qdd.setZero();
@@ -281,20 +280,18 @@ Status forward_dynamics_derivatives_from(const Source& src, const JointVectorOf<
                                          JointVectorOf<Traits>* qdd_out) noexcept {
   JointVectorOf<Traits> qdd;
   JointMatrix<Traits> M;
-  Eigen::LLT<JointMatrix<Traits>> llt;
+  detail::SmallCholesky<typename Traits::Scalar, Traits::kDof> llt;
   typename Traits::Configuration cfg;
   Status st = forward_dynamics_factored<Traits>(plain_model<Traits>(src), q, qd, tau, opt, qdd, M, llt, cfg);
   if (ok(st)) st = efforts_jacobians<Traits>(rates_source<Traits>(src), q, qd, qdd, opt, dqdd_dq, dqdd_dqd, &cfg);
   if (ok(st)) {
-    // Column by column: a matrix right-hand side instantiates Eigen's blocked triangular
-    // solver, whose workspace branch links malloc (no firmware build allows it); the vector
-    // solve is the one forward_dynamics already uses.
+    // Column by column, as forward_dynamics solves (core/linear_solve.hpp, SmallCholesky).
     using Column = JointVectorOf<Traits>;
     for (int c = 0; c < Traits::kDof; ++c) {
       const Column a = dqdd_dq.col(c), b = dqdd_dqd.col(c);
       dqdd_dq.col(c) = -llt.solve(a);
       dqdd_dqd.col(c) = -llt.solve(b);
-      dqdd_dtau.col(c) = llt.solve(Column::Unit(c));
+      dqdd_dtau.col(c) = llt.solve(Column(Column::Unit(c)));
     }
     if (!finite_all(dqdd_dq, dqdd_dqd, dqdd_dtau)) st = Status::NonFiniteInput;
   }

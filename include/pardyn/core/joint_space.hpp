@@ -10,7 +10,6 @@
 // by zero accelerations / rates, forward dynamics by a Cholesky solve. A family may also
 // provide M(q) in closed form (static Status mass_matrix(model, cfg, opt, M), detected below):
 // then the kernels use it and the column route stays as the fallback and test oracle.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include <utility>
 
 #include "pardyn/core/dual.hpp"
+#include "pardyn/core/linear_solve.hpp"
 #include "pardyn/core/math.hpp"
 #include "pardyn/core/status.hpp"
 
@@ -275,9 +275,9 @@ Status forward_dynamics(const typename Traits::Model& model, const typename Trai
   V h;
   if (ok(st)) st = mass_matrix_and_bias<Traits>(model, cfg, qd, opt, M, h);
   if (!ok(st)) { qdd.setZero(); return st; }
-  const Eigen::LLT<JointMatrix<Traits>> llt(M);
-  if (llt.info() != Eigen::Success) { qdd.setZero(); return Status::Singular; }
-  qdd = llt.solve(tau - h);
+  const detail::SmallCholesky<typename Traits::Scalar, Traits::kDof> llt(M);
+  if (!llt.positive_definite()) { qdd.setZero(); return Status::Singular; }
+  qdd = llt.solve(V(tau - h));
   if (!detail::all_finite(qdd)) { qdd.setZero(); return Status::Singular; }
   return Status::Ok;
 }

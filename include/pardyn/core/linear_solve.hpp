@@ -141,5 +141,66 @@ Status lu_solve(const Eigen::Matrix<S, N, N>& A, const Eigen::Matrix<S, N, M>& b
   return Status::Ok;
 }
 
+// Cholesky factor M = L L^T of a small fixed-size symmetric matrix (the joint space of a
+// family, N = kDof), for forward dynamics and its derivatives. The same algorithm as Eigen's LLT
+// (column by column, the lower triangle read), written for a compile-time N: at N = 3 Eigen's
+// general code cost 206 instructions per factor and solve in the Delta's forward dynamics, these
+// loops about 60 (callgrind, docs/performance.md). positive_definite() is false, and the factor
+// zero, when a pivot is <= 0 or NaN (Eigen's LLT lets a NaN pivot through to the solve).
+template <class S, int N>
+class SmallCholesky {
+ public:
+  SmallCholesky() noexcept = default;
+  explicit SmallCholesky(const Eigen::Matrix<S, N, N>& A) noexcept { compute(A); }
+
+  bool compute(const Eigen::Matrix<S, N, N>& A) noexcept {
+    using std::sqrt;
+    pd_ = false;
+    for (int k = 0; k < N; ++k) {
+      S d = A(k, k);
+      for (int j = 0; j < k; ++j) d -= L_(k, j) * L_(k, j);
+      if (!(d > S(0))) {
+        L_.setZero();
+        inv_diag_.setZero();
+        return false;
+      }
+      L_(k, k) = sqrt(d);
+      inv_diag_(k) = S(1) / L_(k, k);
+      for (int i = k + 1; i < N; ++i) {
+        S v = A(i, k);
+        for (int j = 0; j < k; ++j) v -= L_(i, j) * L_(k, j);
+        L_(i, k) = v * inv_diag_(k);
+      }
+    }
+    pd_ = true;
+    return true;
+  }
+  bool positive_definite() const noexcept { return pd_; }
+
+  // x = M^-1 b by the two triangular solves, column by column.
+  template <int C>
+  Eigen::Matrix<S, N, C> solve(const Eigen::Matrix<S, N, C>& b) const noexcept {
+    Eigen::Matrix<S, N, C> x;
+    for (int c = 0; c < C; ++c) {
+      for (int i = 0; i < N; ++i) {  // L y = b
+        S v = b(i, c);
+        for (int j = 0; j < i; ++j) v -= L_(i, j) * x(j, c);
+        x(i, c) = v * inv_diag_(i);
+      }
+      for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+        S v = x(i, c);
+        for (int j = i + 1; j < N; ++j) v -= L_(j, i) * x(j, c);
+        x(i, c) = v * inv_diag_(i);
+      }
+    }
+    return x;
+  }
+
+ private:
+  Eigen::Matrix<S, N, N> L_ = Eigen::Matrix<S, N, N>::Zero();
+  Eigen::Matrix<S, N, 1> inv_diag_ = Eigen::Matrix<S, N, 1>::Zero();
+  bool pd_ = false;
+};
+
 }  // namespace detail
 }  // namespace pardyn

@@ -44,6 +44,17 @@ template <class S> void apply_default_inertia(DeltaParams<S>& p) noexcept {
 // The "brinker2015" reference set (Brinker, Corves, Wahle 2015, Table 1).
 template <class S> DeltaParams<S> brinker2015() noexcept { return DeltaParams<S>{}; }
 
+// The robot's precision for its arm and forearm: 64 eps of its largest length (create's
+// resolvability rule, below). An arm or forearm at or under it is InvalidParameters.
+template <class S>
+S length_precision(const DeltaParams<S>& p) noexcept {
+  S size = p.R;
+  if (p.r > size) size = p.r;
+  if (p.L > size) size = p.L;
+  if (p.l > size) size = p.l;
+  return S(64) * S(Eigen::NumTraits<S>::epsilon()) * size;
+}
+
 // Validated parameters with the per-leg constants every kernel needs.
 template <class S>
 class DeltaModel {
@@ -78,11 +89,7 @@ class DeltaModel {
     // m1 c1 / L (derivatives_fuzz seed 12, double: L = 5.0e-322 m, a subnormal, in a robot of
     // 1.9e185 m; its products rounded among the subnormals and the Lagrange route's gravity and
     // the closed form's were 3.8e-4 apart).
-    S size = p.R;
-    if (p.r > size) size = p.r;
-    if (p.L > size) size = p.L;
-    if (p.l > size) size = p.l;
-    const S precision = S(64) * S(Eigen::NumTraits<S>::epsilon()) * size;
+    const S precision = length_precision(p);
     const bool resolvable = p.l > precision && p.L > precision;
     if (!lengths || !masses || !workspace || !spread || !resolvable || !(p.g0 >= S(0))) return Status::InvalidParameters;
     out.p_ = p;

@@ -350,7 +350,10 @@ template <class S>
 struct ForwardOptions {
   int max_iterations = 12;  // Newton steps
   int max_halvings = 4;     // backtracking per step when the residual grows
-  S tolerance = S(100) * Eigen::NumTraits<S>::epsilon();  // max |q(x) - q*| [rad or m]
+  // max |q(x) - q*| in rad (revolute) or in units of the base circumradius l0 (prismatic): an
+  // absolute tolerance in metres was unreachable for a robot of 1e8 m (NotConverged in double)
+  // and loose for one of 1e-8 m (its torques 5e-7 off in double, 16 % in float).
+  S tolerance = S(100) * Eigen::NumTraits<S>::epsilon();
 };
 
 // Forward kinematics from the actuated joints q of scheme `a` by Newton's method on
@@ -372,14 +375,15 @@ Status forward_kinematics(const RPS3Model<S>& m, Actuation a, const Vec3<S>& q, 
   Status st = configure_pose(m, x, a, pose, tol);
   if (!ok(st)) { detail::zero_pose(pose); return st; }
   Vec3<S> res = joints(pose, a) - q;
-  S err = res.cwiseAbs().maxCoeff();
+  const S inv_unit = a == Actuation::Prismatic ? S(1) / m.params().l0 : S(1);  // the residual in the joints' units
+  S err = res.cwiseAbs().maxCoeff() * inv_unit;
   for (int it = 0; it < opt.max_iterations && err > opt.tolerance; ++it) {
     const Vec3<S> dx = jacobian_inverse(pose, a) * res;
     S step = S(1);
     for (int k = 0;; ++k) {
       const Vec3<S> trial = x - step * dx;
       st = inverse_kinematics(m, trial, pose, tol);
-      const S trial_err = ok(st) ? Vec3<S>(joints(pose, a) - q).cwiseAbs().maxCoeff() : err;
+      const S trial_err = ok(st) ? Vec3<S>(joints(pose, a) - q).cwiseAbs().maxCoeff() * inv_unit : err;
       // k >= max_halvings: a negative cap (a caller's) looped for ever when no step helped.
       if ((ok(st) && trial_err < err) || k >= opt.max_halvings) {
         if (!ok(st)) { detail::zero_pose(pose); return st; }
@@ -392,7 +396,7 @@ Status forward_kinematics(const RPS3Model<S>& m, Actuation a, const Vec3<S>& q, 
     if (ok(st)) st = actuation_status(pose, a);
     if (!ok(st)) { detail::zero_pose(pose); return st; }
     res = joints(pose, a) - q;
-    err = res.cwiseAbs().maxCoeff();
+    err = res.cwiseAbs().maxCoeff() * inv_unit;
     if (iterations) *iterations = it + 1;
   }
   if (!(err <= opt.tolerance)) { detail::zero_pose(pose); return Status::NotConverged; }

@@ -67,6 +67,18 @@ Status lagrange(const RPS3Model<S>& m, const RPS3Motion<S>& mo, Actuation a, Vec
   E_u.template head<6>() = E_pose;
   E_u.template tail<3>() = a == Actuation::Revolute ? E_rho : E_psi;
   const Vec3<S>& E_a = a == Actuation::Revolute ? E_psi : E_rho;
+  // Phi_u^T lambda = E_u in the robot's units: the rows of the orientation (columns skew(Q b_i) E
+  // of Phi_u, lengths ~ r) and, for prismatic actuation, of the passive leg angles (rho t_i, ~ l0)
+  // over those lengths, so that the LU's pivot-ratio test compares numbers of one unit. Scaling a
+  // row and its E_u entry leaves lambda and tau as they are; unscaled, a similar robot of 1e15 m
+  // (or 1e-15 m) was Singular in double (round2_fuzz_test, SimilarRobotsHaveTheSameTorques).
+  const S inv_r = S(1) / m.params().r, inv_l0 = S(1) / m.params().l0;
+  J.Phi_u.template middleCols<3>(3) *= inv_r;
+  E_u.template segment<3>(3) *= inv_r;
+  if (a == Actuation::Prismatic) {
+    J.Phi_u.template rightCols<3>() *= inv_l0;
+    E_u.template tail<3>() *= inv_l0;
+  }
   Eigen::Matrix<S, 9, 1> lambda;
   const Status st = lagrange_efforts<S, 9, 3>(J, E_u, E_a, tol.min_pivot_ratio, tau, lambda);
   if (multipliers) *multipliers = ok(st) ? lambda : Eigen::Matrix<S, 9, 1>::Zero();

@@ -4,7 +4,6 @@
 // motion in joint space (docs/simulation.md, "Plant"):
 //   (M(q) + diag(a)) qdd = tau_act(command, qd, i) - b o qd - h(q, qd)
 // with a the actuators' reflected inertia and b the joint damping.
-#include <Eigen/Cholesky>
 
 #include "pardyn/core/joint_space.hpp"
 #include "pardyn/sim/state.hpp"
@@ -49,9 +48,9 @@ Status loaded_forward_dynamics(const typename Traits::Model& model, const typena
   st = mass_matrix_and_bias<Traits>(model, cfg, qd, opt, M, h);
   if (!ok(st)) { qdd.setZero(); return st; }
   M.diagonal() += armature;
-  const Eigen::LLT<JointMatrix<Traits>> llt(M);
-  if (llt.info() != Eigen::Success) { qdd.setZero(); return Status::Singular; }
-  qdd = llt.solve(tau - h);
+  const pardyn::detail::SmallCholesky<typename Traits::Scalar, Traits::kDof> llt(M);
+  if (!llt.positive_definite()) { qdd.setZero(); return Status::Singular; }
+  qdd = llt.solve(V(tau - h));
   if (!pardyn::detail::all_finite(qdd)) { qdd.setZero(); return Status::Singular; }
   return Status::Ok;
 }

@@ -35,7 +35,7 @@ int run() {
   bad += !ok(forward_kinematics(m, th, pose));
   bad += !ok(factorize(m, pose));
   normal_velocity(pose, mo.thetad, sd);
-  normal_acceleration(pose, sd, mo.thetad, mo.thetadd, sdd);
+  normal_acceleration(pose, m.params().l, sd, mo.thetad, mo.thetadd, sdd);
   const Energy<S> E = energy<S>(m, mo.pose.theta, mo.thetad);
   const Eigen::Matrix<S, 6, 6> L = locked_plate_jacobian(m, pose);
   if (!(L.norm() > S(0)) || !(constraint_measure(pose, m.params().l) > S(0))) return 4;

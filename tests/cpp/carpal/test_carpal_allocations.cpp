@@ -49,9 +49,9 @@ TYPED_TEST(CarpalAllocations, NoKernelTouchesTheHeap) {
   EXPECT_EQ(factorize(m, pose), Status::Ok);
   EXPECT_EQ(jacobian(m, th, M), Status::Ok);
   normal_velocity(pose, mo.thetad, sd);
-  joint_velocity(pose, sd, out);
-  normal_acceleration(pose, sd, mo.thetad, mo.thetadd, sdd);
-  joint_acceleration(pose, sd, sdd, mo.thetad, out);
+  joint_velocity(pose, m.params().l, sd, out);
+  normal_acceleration(pose, m.params().l, sd, mo.thetad, mo.thetadd, sdd);
+  joint_acceleration(pose, m.params().l, sd, sdd, mo.thetad, out);
   EXPECT_EQ(tool_rates_from_normal(pose, sd, sdd, out, th), Status::Ok);
   // Inputs copied out of mo: motion_from_joints resets its output first, so passing mo's own
   // members would alias them (and ask for theta = 0, the folded, singular configuration).

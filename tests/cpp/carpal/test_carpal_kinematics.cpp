@@ -140,7 +140,7 @@ TEST(CarpalKinematics, JacobianMatchesFiniteDifferences) {
     const CarpalPose<double> P = pose_at(m, th);
     Vec3<double> sd, back;
     normal_velocity(P, thd, sd);
-    joint_velocity(P, sd, back);
+    joint_velocity(P, m.params().l, sd, back);
     EXPECT_LT((back - thd).norm(), 1e-12 * thd.norm());
   }
   EXPECT_LT(worst, 1e-8);
@@ -184,7 +184,7 @@ TEST(CarpalKinematics, AccelerationsMatchFiniteDifferences) {
     EXPECT_NEAR(mo0.omega.dot(mo0.pose.normal), 0.0, 1e-12);  // no spin about the midplane normal
     // Inverse acceleration is the exact inverse.
     Vec3<double> back;
-    joint_acceleration(mo0.pose, mo0.sd, mo0.sdd, st.thetad, back);
+    joint_acceleration(mo0.pose, m.params().l, mo0.sd, mo0.sdd, st.thetad, back);
     EXPECT_LT((back - st.thetadd).norm(), 1e-10 * (1 + st.thetadd.norm()));
   }
   EXPECT_LT(worst, 1e-7);

@@ -1,8 +1,11 @@
 // The core building blocks (linear_solve.hpp, closed_chain.hpp, joint_space.hpp) against
 // bad and edge inputs (docs/robustness.md, "Core").
+#include <Eigen/Cholesky>
 #include <limits>
+#include <random>
 
 #include "pardyn/core/closed_chain.hpp"
+#include "pardyn/core/linear_solve.hpp"
 #include "robustness/robustness_helpers.hpp"
 
 namespace {
@@ -154,6 +157,52 @@ TEST(CoreEdge, ClosedChainMapsAndEffortsRefuseBadInput) {
   ASSERT_EQ((lagrange_efforts<double, 3, 3>(J, Eu, Ea, 1e-9, tau, lambda)), Status::Ok);
   ASSERT_EQ((virtual_work_efforts<double, 3, 3>(du_da, Eu, Ea, tau_vw)), Status::Ok);
   EXPECT_LT((tau - tau_vw).norm(), 1e-13);
+}
+
+
+// SmallCholesky (forward dynamics' solve since session 9) against Eigen's LLT, which it replaced:
+// the same solutions on random symmetric positive definite matrices of every conditioning up to
+// 1e12, and a refusal (factor zeroed) of indefinite, semidefinite and NaN matrices, where Eigen's
+// LLT let the NaN pivot through. (An inf pivot passes both: the callers' finite test on qdd
+// refuses it, and M is finite whenever mass_matrix_and_bias returns Ok.)
+TEST(CoreEdge, SmallCholeskyMatchesEigenAndRefusesWhatIsNotPositiveDefinite) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 2000; ++trial) {
+    M3 Q = M3::NullaryExpr([&](Eigen::Index, Eigen::Index) { return u(rng); });
+    const double cond = std::pow(10.0, 12.0 * (trial % 13) / 12.0);
+    const M3 A = Q * V3(1.0, std::sqrt(cond), cond).asDiagonal() * Q.transpose() + 1e-3 * M3::Identity();
+    const V3 b(u(rng), u(rng), u(rng));
+    const Eigen::LLT<M3> ref(A);
+    const detail::SmallCholesky<double, 3> ch(A);
+    ASSERT_EQ(ref.info(), Eigen::Success);
+    ASSERT_TRUE(ch.positive_definite()) << trial;
+    const V3 x = ch.solve(b), xr = ref.solve(b);
+    EXPECT_LE((A * x - b).norm(), 1e-15 * A.norm() * x.norm() * 64) << trial;
+    EXPECT_LE((x - xr).norm(), 1e-15 * cond * 1e3 * xr.norm()) << trial;
+    // The matrix right-hand side, column by column.
+    const Eigen::Matrix<double, 3, 2> B = Eigen::Matrix<double, 3, 2>::NullaryExpr([&](Eigen::Index, Eigen::Index) { return u(rng); });
+    const Eigen::Matrix<double, 3, 2> X = ch.solve(B);
+    EXPECT_LE((A * X - B).norm(), 1e-15 * A.norm() * X.norm() * 64) << trial;
+  }
+  M3 indefinite = well_conditioned() + well_conditioned().transpose();
+  indefinite(2, 2) = -1;
+  M3 semidefinite = M3::Zero();
+  semidefinite.diagonal() << 1, 0, 1;
+  M3 with_nan = M3::Identity();
+  with_nan(1, 0) = with_nan(0, 1) = kNaN;
+  for (const M3& A : {indefinite, semidefinite, with_nan}) {
+    detail::SmallCholesky<double, 3> ch;
+    EXPECT_FALSE(ch.compute(A)) << A;
+    EXPECT_FALSE(ch.positive_definite());
+    EXPECT_TRUE(all_zero(ch.solve(V3(1, 2, 3)))) << A;
+  }
+  // Float, the firmware's scalar.
+  const Eigen::Matrix3f Af = (well_conditioned() * well_conditioned().transpose()).cast<float>();
+  const detail::SmallCholesky<float, 3> chf(Af);
+  ASSERT_TRUE(chf.positive_definite());
+  const Eigen::Vector3f xf = chf.solve(Eigen::Vector3f(1, -2, 0.5f));
+  EXPECT_LE((Af * xf - Eigen::Vector3f(1, -2, 0.5f)).norm(), 1e-5f);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "pardyn/carpal.hpp"
+#include "pardyn/delta.hpp"
 #include "pardyn/core/rls.hpp"
 #include "pardyn/rps3.hpp"
 #include "pardyn/rps3/derivatives.hpp"
@@ -478,3 +479,167 @@ TEST(FuzzRegression, ColumnMassMatrixSeesTheCancellationInsideTheEfforts) {
 }
 
 }  // namespace
+
+// derivatives_fuzz seed 13 (session 8): a float Carpal Wrist of l = 3.4e-38 m at rates ~3e-10
+// rad/s. The closure's velocity products l thd^2 (~3e-57) were formed in metres and flushed to 0
+// below float's subnormals; with them went the distal plate's rotation, which carries the bias:
+// h - g came out 1e6 times too small (1.8e-35 against 3.0e-29). The acceleration analysis now
+// works in units of l (closure_bias_per_length). The same wrist at every size, float against
+// double, both methods, h - g and the tool-space round trip's joint accelerations.
+TEST(FuzzRegression, TinyCarpalWristKeepsItsVelocityProducts) {
+  for (const double size : {1.0, 1e-20, 4.9e-37}) {  // l = 0.07 m down to 3.4e-38 m
+    carpal::CarpalParams<double> pd;
+    pd.l *= size;
+    pd.b *= size;
+    pd.tool_com *= size;
+    pd.tool_mass = 2.5e-35;
+    pd.base_leg = carpal::slender_leg(0.05, pd.l);
+    pd.distal_leg = carpal::slender_leg(0.05, pd.l);
+    pd.base_leg.inertia = Eigen::Vector3d(1e-12, 1e-10, 1e-10);  // raw inertias: not scaled with l
+    pd.distal_leg.inertia = pd.base_leg.inertia;
+    pd.gravity.setZero();  // h = the velocity terms alone (g's rounding would hide them)
+    carpal::CarpalParams<float> pf;
+    pf.gravity.setZero();
+    pf.l = float(pd.l); pf.b = float(pd.b); pf.tool_com = pd.tool_com.cast<float>(); pf.tool_mass = float(pd.tool_mass);
+    pf.base_leg.mass = float(pd.base_leg.mass); pf.base_leg.com = float(pd.base_leg.com);
+    pf.base_leg.inertia = pd.base_leg.inertia.cast<float>();
+    pf.distal_leg = pf.base_leg;
+    carpal::CarpalModel<double> md;
+    carpal::CarpalModel<float> mf;
+    ASSERT_EQ(carpal::CarpalModel<double>::create(pd, md), Status::Ok) << size;
+    ASSERT_EQ(carpal::CarpalModel<float>::create(pf, mf), Status::Ok) << size;
+    const Eigen::Vector3d q(2.0, 2.1, 1.9), qd(1e-22, -3.2e-10, 2e-10);
+    for (const auto method : {carpal::Method::VirtualWork, carpal::Method::Lagrange}) {
+      carpal::DynamicsOptions<double> od;
+      carpal::DynamicsOptions<float> of;
+      od.method = method;
+      of.method = method;
+      Eigen::Vector3d hd, gd;
+      Eigen::Vector3f hf, gf;
+      ASSERT_EQ(carpal::bias(md, q, qd, hd, od), Status::Ok) << size;
+      ASSERT_EQ(carpal::gravity_torques(md, q, gd, od), Status::Ok) << size;
+      ASSERT_EQ(carpal::bias(mf, Eigen::Vector3f(q.cast<float>()), Eigen::Vector3f(qd.cast<float>()), hf, of), Status::Ok) << size << " method " << int(method);
+      ASSERT_EQ(carpal::gravity_torques(mf, Eigen::Vector3f(q.cast<float>()), gf, of), Status::Ok);
+      const Eigen::Vector3d vd = hd - gd, vf = (hf - gf).cast<double>();
+      ASSERT_GT(vd.cwiseAbs().maxCoeff(), 1e-35) << size;
+      EXPECT_LE((vf - vd).cwiseAbs().maxCoeff(), 1e-3 * vd.cwiseAbs().maxCoeff())
+          << "l = " << pd.l << " method " << int(method) << ": float " << vf.transpose() << ", double " << vd.transpose();
+    }
+    // Tool space to joints (joint_acceleration) and back (normal_acceleration), in float.
+    const Eigen::Vector3f x(0.4f, 0.3f, float(0.8 * pd.l)), xd(2e-10f, -3e-10f, 0.0f), xdd(1e-19f, 2e-19f, 0.0f);
+    carpal::CarpalMotion<float> tool, joints;
+    ASSERT_EQ(carpal::motion_from_tool(mf, x, xd, xdd, tool), Status::Ok) << size;
+    ASSERT_GT(tool.thetadd.cwiseAbs().maxCoeff(), 0.0f) << size;
+    ASSERT_EQ(carpal::motion_from_joints(mf, tool.pose.theta, tool.thetad, tool.thetadd, joints), Status::Ok) << size;
+    const float w2 = 9e-20f;  // |xd|^2: the velocity products' size
+    EXPECT_LE((joints.sdd - tool.sdd).head<2>().cwiseAbs().maxCoeff(), 1e-3f * w2) << size;
+    EXPECT_LE((joints.omegad - tool.omegad).cwiseAbs().maxCoeff(), 1e-3f * w2) << size;
+  }
+}
+
+// Similar robots: every length times k, every mass over k^2 (inertias m r^2 unchanged). M(q) and
+// h(q, qd) - g(q) are then the same at every k (with the prismatic 3-RPS's joints, lengths, in
+// units of k: rates times k, forces over k), so a kernel that is scale-free in its velocity
+// analysis gives the same torques. Found by this test (session 9) and fixed: the 3-RPS's Lagrange
+// multiplier system compared pivots of mixed units (Singular at k = 1e15 and 1e-15, double); its
+// prismatic Newton stop was absolute in metres (NotConverged at k = 1e8 in double, 16 % off at
+// 1e-8 in float); the Carpal Wrist's Lagrangian squared velocities in metres (95 % off in float at
+// k = 1e-15, 1e-10 rad/s). The Delta's velocity analysis forms products of two lengths and two
+// rates in SI units: in float it holds from k = 1e-8 to 1e8 and is not asked beyond (at 1e-15 and
+// 1e-10 rad/s its h - g is lost, at 1e15 and 1e5 rad/s refused as NonFiniteInput; docs/robustness.md).
+namespace similar {
+
+struct Case {
+  Status status;
+  Eigen::Vector3d h;
+};
+
+template <class S>
+Case delta_bias(double k, int method, const Eigen::Vector3d& qd) {
+  delta::DeltaParams<S> p;
+  p.R *= S(k); p.r *= S(k); p.L *= S(k); p.l *= S(k); p.c1 *= S(k); p.w *= S(k);
+  p.m1 = S(0.65 / (k * k)); p.m2 = S(0.375 / (k * k)); p.mP = S(2.5 / (k * k));
+  p.g0 = S(0);
+  delta::DeltaModel<S> m;
+  Case c{delta::DeltaModel<S>::create(p, m), Eigen::Vector3d::Zero()};
+  if (!ok(c.status)) return c;
+  delta::DynamicsOptions<S> o;
+  o.method = delta::Method(method);
+  Vec3<S> h;
+  c.status = delta::bias(m, Vec3<S>(S(0.3), S(0.5), S(0.1)), Vec3<S>(qd.cast<S>()), h, o);
+  c.h = h.template cast<double>();
+  return c;
+}
+
+template <class S>
+Case rps3_bias(double k, int method, const Eigen::Vector3d& qd) {
+  rps3::RPS3Params<S> p;
+  p.l0 *= S(k); p.r *= S(k); p.h *= S(k); p.lambda0 *= S(k); p.l1 *= S(k); p.l2 *= S(k); p.c1 *= S(k); p.c2 *= S(k);
+  p.m1 = S(0.5 / (k * k)); p.m2 = S(0.5 / (k * k)); p.mp = S(5.0 / (k * k));
+  p.g0 = S(0);
+  rps3::RPS3Model<S> m;
+  Case c{rps3::RPS3Model<S>::create(p, m), Eigen::Vector3d::Zero()};
+  if (!ok(c.status)) return c;
+  const bool prismatic = method >= 2;
+  const rps3::Actuation a = prismatic ? rps3::Actuation::Prismatic : rps3::Actuation::Revolute;
+  rps3::RPS3Pose<S> pose;
+  c.status = rps3::inverse_kinematics(m, Vec3<S>(S(1.2 * k), S(0.05), S(-0.03)), pose);
+  if (!ok(c.status)) return c;
+  rps3::DynamicsOptions<S> o;
+  o.method = rps3::Method(method % 2);
+  const double unit = prismatic ? k : 1.0;
+  Vec3<S> h;
+  c.status = rps3::bias(m, a, prismatic ? pose.lambda : pose.phi, Vec3<S>((qd * unit).cast<S>()), h, o);
+  c.h = h.template cast<double>() * unit;
+  return c;
+}
+
+template <class S>
+Case carpal_bias(double k, int method, const Eigen::Vector3d& qd) {
+  carpal::CarpalParams<S> p;
+  p.l *= S(k); p.b *= S(k); p.tool_com *= S(k);
+  p.tool_mass = S(1.24 / (k * k));
+  p.base_leg = carpal::slender_leg(S(0.05 / (k * k)), p.l);
+  p.distal_leg = p.base_leg;
+  p.node_mass = S(0.01 / (k * k));
+  p.gravity.setZero();
+  carpal::CarpalModel<S> m;
+  Case c{carpal::CarpalModel<S>::create(p, m), Eigen::Vector3d::Zero()};
+  if (!ok(c.status)) return c;
+  carpal::DynamicsOptions<S> o;
+  o.method = carpal::Method(method);
+  Vec3<S> h;
+  c.status = carpal::bias(m, Vec3<S>(S(2.0), S(2.1), S(1.9)), Vec3<S>(qd.cast<S>()), h, o);
+  c.h = h.template cast<double>();
+  return c;
+}
+
+// Every method (and, for the 3-RPS, both actuations) at k and rates w, against k = 1 in double.
+template <class Bias, class BiasF>
+void check_family(const char* name, int methods, Bias bias_d, BiasF bias_f, double float_tol, double float_k_max) {
+  for (int method = 0; method < methods; ++method)
+    for (const double w : {1e-10, 1.0, 1e5}) {
+      const Eigen::Vector3d qd(0.5 * w, -w, 0.8 * w);
+      const Case ref = bias_d(1.0, method, qd);
+      ASSERT_EQ(ref.status, Status::Ok) << name << " method " << method;
+      const double size = ref.h.cwiseAbs().maxCoeff();
+      ASSERT_GT(size, 0.0);
+      for (const double k : {1e-15, 1e-8, 1e8, 1e15}) {
+        const Case d = bias_d(k, method, qd);
+        ASSERT_EQ(d.status, Status::Ok) << name << " method " << method << " k " << k << " w " << w;
+        EXPECT_LE((d.h - ref.h).cwiseAbs().maxCoeff(), 1e-12 * size) << name << " double, method " << method << " k " << k << " w " << w;
+        if (k > float_k_max || k < 1 / float_k_max) continue;
+        const Case f = bias_f(k, method, qd);
+        ASSERT_EQ(f.status, Status::Ok) << name << " float, method " << method << " k " << k << " w " << w;
+        EXPECT_LE((f.h - ref.h).cwiseAbs().maxCoeff(), float_tol * size) << name << " float, method " << method << " k " << k << " w " << w;
+      }
+    }
+}
+
+}  // namespace similar
+
+TEST(FuzzRegression, SimilarRobotsHaveTheSameTorques) {
+  similar::check_family("Delta", 3, similar::delta_bias<double>, similar::delta_bias<float>, 1e-4, 1e8);
+  similar::check_family("3-RPS", 4, similar::rps3_bias<double>, similar::rps3_bias<float>, 1e-3, 1e15);
+  similar::check_family("Carpal Wrist", 2, similar::carpal_bias<double>, similar::carpal_bias<float>, 1e-4, 1e15);
+}
