@@ -31,7 +31,9 @@ double plan_tolerance() { return sizeof(S) == 4 ? 1e-3 : 1e-7; }
 // expect_ok: a grid time of an Ok plan, whose point the planner evaluated: the sample is Ok.
 // Otherwise (any time of an Ok plan) Ok or the refusal of the path's kinematics at a pose
 // between grid points (TimeOptimal::sample's contract; campaign seed 7: a Delta joint path
-// passing a pose below the fuzzed singularity tolerances between two grid points).
+// passing a pose below the fuzzed singularity tolerances between two grid points), or
+// NonFiniteInput where the torque there overflows (session 9, campaign seed 13: a float 3-RPS
+// joint path whose sample returned Ok with a non-finite tau; sample now ends in the finite test).
 template <class Planner>
 void check_sample(const Planner& p, typename Planner::S t, bool expect_ok, bool of_ok_plan = false) {
   typename Planner::Sample sm;
@@ -39,7 +41,7 @@ void check_sample(const Planner& p, typename Planner::S t, bool expect_ok, bool 
   if (expect_ok) PARDYN_FUZZ_CHECK(timing::ok(st) || !std::isfinite(double(t)), "sample of an Ok plan at a grid time");
   if (of_ok_plan && std::isfinite(double(t)))
     PARDYN_FUZZ_CHECK(timing::ok(st) || st == timing::Status::Singular || st == timing::Status::Unreachable ||
-                          st == timing::Status::NotConverged,
+                          st == timing::Status::NotConverged || st == timing::Status::NonFiniteInput,
                       "sample of an Ok plan: Ok or a kinematic refusal between grid points");
   const bool good = timing::ok(st);
   check_outputs(good, sm.p, "sample p");

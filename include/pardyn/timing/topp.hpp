@@ -106,8 +106,8 @@ class TimeOptimal {
   // (the end included: t = duration() gives s = length() exactly, not a rounding of the last
   // interval's parabola). Between grid points the path may pass a pose the planner never
   // evaluated, where the family's kinematics refuse it (Singular at the caller's tolerances,
-  // Unreachable; NotConverged for the 3-RPS): that status is returned, the sample zeroed
-  // (docs/timing.md, "Sampling").
+  // Unreachable; NotConverged for the 3-RPS), or where its torques overflow (NonFiniteInput):
+  // that status is returned, the sample zeroed (docs/timing.md, "Sampling").
   Status sample(S t, Sample& out) const noexcept {
     using std::sqrt;
     out = Sample();
@@ -148,6 +148,16 @@ class TimeOptimal {
         const S k1 = m.R / (m.gear * m.Kt);
         out.voltage(k) = k1 * out.tau(k) + (k1 * m.b * m.gear * m.gear + m.Kt * m.gear) * out.thetad(k);
       }
+    // Ok ends in the finite test: a point's coefficients are finite, but a u x or b x of a
+    // float plan between grid points can still overflow (timing_fuzz, session 9, campaign seed
+    // 13: a float 3-RPS joint path whose sample returned Ok with a non-finite tau).
+    using pardyn::detail::all_finite;
+    if (!(all_finite(out.p) && all_finite(out.pd) && all_finite(out.pdd) && all_finite(out.theta) &&
+          all_finite(out.thetad) && all_finite(out.thetadd) && all_finite(out.tau) && all_finite(out.voltage) &&
+          pardyn::detail::is_finite(out.sd + out.sdd))) {
+      out = Sample();
+      return Status::NonFiniteInput;
+    }
     return Status::Ok;
   }
 
@@ -482,6 +492,26 @@ class TimeOptimal {
         r = passes(true, x_start, x_end);
         if (!ok(r.status)) return r;
       }
+    }
+    // Ok promises a finite motion at every grid point, where sample() returns the point itself:
+    // every coefficient is finite, but a float plan that no torque limit bounds can reach u and
+    // x whose a u + b x overflows (timing_fuzz, session 9, campaign seed 13: a float 3-RPS joint
+    // path sampled at a grid time with a non-finite tau).
+    for (int i = 0; i <= ng_; ++i) {
+      const Point& pt = pts_[i * sub_];
+      const S u = u_[i < ng_ ? i : ng_ - 1], x = x_[i], sd = sqrt(x);
+      const VecN thetadd = pt.dq * u + pt.ddq * x;
+      const VecN tau = pt.a * u + pt.b * x + pt.c + arm_.cwiseProduct(thetadd);
+      bool finite = pardyn::detail::all_finite(thetadd) && pardyn::detail::all_finite(tau) &&
+                    pardyn::detail::all_finite(VecN(pt.dq * sd)) && pardyn::detail::all_finite(VecP(pt.dp * sd)) &&
+                    pardyn::detail::all_finite(VecP(pt.dp * u + pt.ddp * x));
+      if (finite && lim.use_motors)
+        for (int k = 0; k < N; ++k) {
+          const sim::DCMotorParams<S>& m = lim.motor[k];
+          const S k1 = m.R / (m.gear * m.Kt);
+          finite = finite && pardyn::detail::is_finite(k1 * tau(k) + (k1 * m.b * m.gear * m.gear + m.Kt * m.gear) * pt.dq(k) * sd);
+        }
+      if (!finite) return fail(Status::NonFiniteInput, i < ng_ ? i : ng_ - 1, -1, sg_[i]);
     }
     t_[0] = S(0);
     for (int i = 0; i < ng_; ++i) {
