@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -180,6 +181,7 @@ PyCarpal make_carpal(py::object l, py::object b, py::object mP, py::object tool_
   p.rotor_inertia = nonnegative(kCarpal, "rotor_inertia", rotor_inertia);
   PyCarpal c;
   const Status st = cw::CarpalModel<double>::create(p, c.md);
+  if (!pardyn::ok(st)) pardyn_py::check_resolvable(kCarpal, {{"l", p.l}, {"b", p.b}}, std::max(p.l, p.b));
   if (!pardyn::ok(st))
     throw py::value_error(std::string("CarpalWrist: invalid parameters (") + pardyn::to_string(st) +
                           "): inertias must be physical (tool_inertia symmetric, positive semidefinite, triangle "

@@ -203,12 +203,7 @@ PyDelta make_delta(py::object R, py::object r, py::object L, py::object l, py::o
       throw py::value_error("Delta: no workspace: L + l must exceed |R - r|");
     // create's resolvability rule (delta/params.hpp): an arm or forearm under 64 eps of the
     // largest length is below the robot's precision.
-    const double precision = pardyn::delta::length_precision(p), size = std::max({p.R, p.r, p.L, p.l});
-    for (const auto& [name, value] : {std::pair<const char*, double>{"L", p.L}, {"l", p.l}})
-      if (!(value > precision))
-        throw py::value_error(std::string("Delta: ") + name + " = " + py::str(py::float_(value)).cast<std::string>() +
-                              " is below the robot's precision: it must exceed 64 eps (1.4e-14) of the largest length, " +
-                              py::str(py::float_(size)).cast<std::string>());
+    pardyn_py::check_resolvable("Delta", {{"L", p.L}, {"l", p.l}}, std::max({p.R, p.r, p.L, p.l}));
     throw py::value_error("Delta: gamma: the three leg azimuths must be distinct (" +
                           std::string(pardyn::to_string(st)) + ")");
   }

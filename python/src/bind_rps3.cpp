@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -210,6 +211,9 @@ PyRPS3 make(py::object l0, py::object r, py::object h, py::object lambda0, py::o
   if (!Jp.is_none()) p.Jp = pardyn_py::inertia_param(kRPS3, "Jp", Jp);
   PyRPS3 d;
   const Status st = rp::RPS3Model<double>::create(p, d.md);
+  if (!pardyn::ok(st))
+    pardyn_py::check_resolvable(kRPS3, {{"l0", p.l0}, {"r", p.r}, {"h", p.h}, {"l2", p.l2}},
+                                std::max({p.l0, p.r, p.h, p.lambda0, p.l1, p.l2}));
   if (!pardyn::ok(st))
     throw py::value_error(std::string("RPS3: inertia tensors must be symmetric with non-negative moments obeying "
                                       "the triangle inequality (") + pardyn::to_string(st) + ")");

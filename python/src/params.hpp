@@ -8,6 +8,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <utility>
 
 #include "pardyn/core/math.hpp"
 
@@ -43,6 +44,17 @@ inline double nonnegative(const char* owner, const char* name, const py::handle&
   const double v = number(owner, name, o);
   if (!(v >= 0)) bad_param(owner, name, "must be >= 0, got " + show(v));
   return v;
+}
+
+// create's resolvability rule (core/math.hpp, length_precision_of): each named length must
+// exceed the robot's precision, 64 eps of its largest length; raises naming the first that does not.
+inline void check_resolvable(const char* owner, std::initializer_list<std::pair<const char*, double>> lengths,
+                             double largest) {
+  const double precision = pardyn::detail::length_precision_of(largest);
+  for (const auto& [name, value] : lengths)
+    if (!(value > precision))
+      bad_param(owner, name, "= " + show(value) + " is below the robot's precision: it must exceed 64 eps (1.4e-14) "
+                "of the largest length, " + show(largest));
 }
 
 inline py::array_t<double, py::array::c_style | py::array::forcecast> numbers(const char* owner, const char* name,

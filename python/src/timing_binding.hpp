@@ -171,6 +171,13 @@ void bind_timing(Cls& c) {
       O.grid = opt["grid"].cast<int>();
       O.start_speed = opt["start_speed"].cast<double>();
       O.end_speed = opt["end_speed"].cast<double>();
+      const char* speed_names[2] = {"start_speed", "end_speed"};
+      const double speeds[2] = {O.start_speed, O.end_speed};
+      for (int k = 0; k < 2; ++k)  // the kernel refuses them (InvalidParameters); say which
+        if (speeds[k] > O.sd_max)
+          throw py::value_error(std::string("time_optimal: ") + speed_names[k] +
+                                " must be at most the planner's path-speed cap " + std::to_string(O.sd_max) +
+                                ", got " + std::to_string(speeds[k]));
       if (!(O.grid >= 2 && O.grid <= kTimingMaxGrid))
         throw py::value_error("time_optimal: grid must be in [2, " + std::to_string(kTimingMaxGrid) + "], got " +
                               std::to_string(O.grid));

@@ -70,6 +70,8 @@ def test_errors_name_the_problem(wrist):
         pardyn.CarpalWrist(l=-1)
     with pytest.raises(ValueError, match="invalid parameters"):
         pardyn.CarpalWrist(tool_inertia=[1.0, 0.1, 0.1])
+    with pytest.raises(ValueError, match=r"b = 1e-17 is below the robot's precision"):
+        pardyn.CarpalWrist(b=1e-17)
     with pytest.raises(ValueError, match="singular"):
         wrist.platform_motion(wrist.inverse_kinematics([0.0, 0.0, 0.04]), [0.1, 0, 0], [0, 0, 0])
 

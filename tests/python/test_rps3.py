@@ -34,7 +34,9 @@ def test_constructor_defaults_are_the_paper_robot(robot):
 
 @pytest.mark.parametrize("kw, msg", [(dict(m1=-1), "m1 must be >= 0"), (dict(r=0), "r must be > 0"),
                                      (dict(l0=float("nan")), "l0 must be finite"), (dict(h="x"), "h must be a number"),
-                                     (dict(Jp=[1, 1, 5]), "triangle"), (dict(J1=[1, 2]), "J1 must be 3 numbers")])
+                                     (dict(Jp=[1, 1, 5]), "triangle"), (dict(J1=[1, 2]), "J1 must be 3 numbers"),
+                                     (dict(r=1e-16), "r = 1e-16 is below the robot's precision"),
+                                     (dict(l0=1e-15, r=1e-16), "l0 = 1e-15 is below the robot's precision")])
 def test_bad_parameters_raise_value_error(kw, msg):
     with pytest.raises(ValueError, match=msg):
         pardyn.RPS3(**kw)

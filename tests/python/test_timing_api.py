@@ -148,5 +148,8 @@ def test_errors_name_the_argument_and_where_it_is_infeasible():
         pardyn.timing.time_optimal(DELTA, path, tau_max=60.0, methd="lagrange")
     with pytest.raises(ValueError, match="space must be"):
         pardyn.timing.time_optimal(DELTA, path, tau_max=60.0, space="cartesian")
+    for name in ("start_speed", "end_speed"):  # above the planner's path-speed cap (1e4)
+        with pytest.raises(ValueError, match=f"{name} must be at most the planner's path-speed cap"):
+            pardyn.timing.time_optimal(DELTA, path, tau_max=60.0, **{name: 2e4})
     with pytest.raises(ValueError, match="radius must be in"):
         pardyn.trajectories.gate_path(radius=0.1)

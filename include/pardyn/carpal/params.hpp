@@ -52,6 +52,14 @@ struct CarpalParams {
 
 template <class S> CarpalParams<S> canfield1997_prototype() noexcept { return CarpalParams<S>{}; }
 
+// The robot's precision: 64 eps of the larger of l and b (core/math.hpp). Both must exceed it
+// (create's resolvability rule, as the Delta's and the 3-RPS's): a base radius of eps l puts the
+// three legs on one axis.
+template <class S>
+S length_precision(const CarpalParams<S>& p) noexcept {
+  return detail::length_precision_of(p.l > p.b ? p.l : p.b);
+}
+
 // Validated parameters and the per-leg constants.
 template <class S>
 class CarpalModel {
@@ -68,7 +76,8 @@ class CarpalModel {
                         detail::all_finite(Vec3<S>(p.node_mass, p.rotor_inertia, S(0))) &&
                         detail::all_finite(p.gravity);
     if (!finite) return Status::NonFiniteInput;
-    const bool lengths = p.l > S(0) && p.b > S(0);
+    const S precision = length_precision(p);
+    const bool lengths = p.l > precision && p.b > precision;
     const Mat3<S> Isym = (p.tool_inertia + p.tool_inertia.transpose()) / S(2);
     const bool symmetric = (p.tool_inertia - Isym).cwiseAbs().maxCoeff() <= S(1e-6) * (S(1e-12) + Isym.cwiseAbs().maxCoeff());
     const bool masses = p.tool_mass >= S(0) && p.node_mass >= S(0) && p.rotor_inertia >= S(0) &&

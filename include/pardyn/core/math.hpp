@@ -54,6 +54,13 @@ template <class S> S abs_value(const S& x) noexcept { using std::abs; return abs
 
 template <class S> S square(const S& x) noexcept { return x * x; }
 
+// A robot's length precision: 64 eps of its largest length. A kinematic length at or under it
+// is below what the scalar resolves beside the others (every family's create refuses it:
+// delta/params.hpp, rps3/params.hpp, carpal/params.hpp; docs/robustness.md).
+template <class S> S length_precision_of(const S& largest) noexcept {
+  return S(64) * S(Eigen::NumTraits<S>::epsilon()) * largest;
+}
+
 // Skew-symmetric cross-product matrix: skew(a) * b == a.cross(b).
 template <class S> Mat3<S> skew(const Vec3<S>& a) noexcept {
   Mat3<S> m;

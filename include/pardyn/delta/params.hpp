@@ -52,7 +52,7 @@ S length_precision(const DeltaParams<S>& p) noexcept {
   if (p.r > size) size = p.r;
   if (p.L > size) size = p.L;
   if (p.l > size) size = p.l;
-  return S(64) * S(Eigen::NumTraits<S>::epsilon()) * size;
+  return detail::length_precision_of(size);
 }
 
 // Validated parameters with the per-leg constants every kernel needs.

@@ -83,6 +83,19 @@ struct Tolerances {
   S min_pivot_ratio = S(1e-10);  // of the Lagrange multiplier system (9 x 9 LU)
 };
 
+// The robot's precision: 64 eps of its largest length (core/math.hpp). The base and platform
+// circumradii, the central height and the piston must exceed it (create's resolvability rule):
+// derivatives_fuzz (session 9, campaign seed 14) planted a platform of r = h = 2e-81 m on legs
+// of 0.95 m, whose joint-space inertia (the platform's orientation moved through 1 / r) is
+// 6e146, and whose dual-number dM/dq lost every digit (C qd 1e52 times h - g) below r ~ 1e-50.
+template <class S>
+S length_precision(const RPS3Params<S>& p) noexcept {
+  S size = p.l0;
+  for (const S& v : {p.r, p.h, p.lambda0, p.l1, p.l2})
+    if (v > size) size = v;
+  return detail::length_precision_of(size);
+}
+
 // Validated parameters with the per-leg constants every kernel needs.
 template <class S>
 class RPS3Model {
@@ -100,7 +113,9 @@ class RPS3Model {
                         detail::all_finite(Vec3<S>(p.c1, p.c2, p.g0)) && detail::all_finite(Vec3<S>(p.m1, p.m2, p.mp)) &&
                         detail::all_finite(p.J1) && detail::all_finite(p.J2) && detail::all_finite(p.Jp);
     if (!finite) return Status::NonFiniteInput;
-    const bool lengths = p.l0 > S(0) && p.r > S(0) && p.h > S(0) && p.lambda0 >= S(0) && p.l1 > S(0) && p.l2 > S(0);
+    const S precision = length_precision(p);
+    const bool lengths = p.l0 > precision && p.r > precision && p.h > precision && p.lambda0 >= S(0) && p.l1 > S(0) &&
+                         p.l2 > precision;
     const bool masses = p.m1 >= S(0) && p.m2 >= S(0) && p.mp >= S(0) && p.g0 >= S(0);
     if (!lengths || !masses || !inertia_ok(p.J1) || !inertia_ok(p.J2) || !inertia_ok(p.Jp)) return Status::InvalidParameters;
     out.p_ = p;

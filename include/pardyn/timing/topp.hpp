@@ -408,7 +408,10 @@ class TimeOptimal {
     if (opt.grid < 1 || opt.grid > MaxGrid || opt.subdivisions < 1 || opt.subdivisions > MaxSub || (opt.subdivisions > 1 && opt.subdivisions % 2 != 0) || !lim.valid() ||
         !(opt.sd_max > S(0)) || !(opt.start_speed >= S(0)) || !(opt.end_speed >= S(0)) ||
         !pardyn::detail::is_finite(opt.start_speed) || !pardyn::detail::is_finite(opt.end_speed) ||
-        opt.voltage_passes < 1)
+        opt.start_speed > opt.sd_max || opt.end_speed > opt.sd_max || opt.voltage_passes < 1)
+      // A start or end speed above the cap contradicts it: the backward pass fixes x at the end
+      // to end_speed^2 and would return a plan above sd_max there (timing_fuzz, session 9,
+      // campaign seed 14: a float plan capped at 1.1e-19 ending at 40).
       return fail(Status::InvalidParameters);
     if (!(length > S(0))) return fail(Status::EmptyPath);
     if (!pardyn::detail::is_finite(length)) return fail(Status::NonFiniteInput);

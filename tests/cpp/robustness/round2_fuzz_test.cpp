@@ -302,6 +302,94 @@ TEST(FuzzRegression, TimingSampleAtAGridTimeIsThatGridPoint) {
   EXPECT_EQ(sm.s, fx.path.length());
 }
 
+// derivatives_fuzz (session 9, campaign seed 14): a double 3-RPS (Lagrange, tolerances off) with
+// a platform of r = h = 2.05e-81 m on legs of 0.95 m and a base of 2e-7 m. The platform's
+// orientation moves through 1 / r (|M| = 6e146), and below r ~ 1e-50 the dual-number dM/dq lost
+// every digit: coriolis_matrix gave C qd = -1.5e198 where h - g = -1.5e146. A length at or under
+// 64 eps of the robot's largest is below its precision: create refuses it in every family (as
+// the Delta's since session 8), and one just above it keeps C qd = h - g.
+TEST(FuzzRegression, LengthBelowTheRobotsPrecisionIsRefused) {
+  using Tr = rps3::RPS3Traits<double, rps3::Actuation::Revolute>;
+  rps3::RPS3Params<double> p = rps3::staicu_example<double>();
+  p.l0 = 1.96393e-07;
+  p.r = p.h = p.lambda0 = p.mp = 2.0547e-81;
+  rps3::RPS3Model<double> m;
+  EXPECT_EQ(rps3::RPS3Model<double>::create(p, m), Status::InvalidParameters);
+  EXPECT_DOUBLE_EQ(rps3::length_precision(p), 64 * std::numeric_limits<double>::epsilon() * p.l2);  // the legs'
+  rps3::DynamicsOptions<double> opt;
+  opt.method = rps3::Method::Lagrange;
+  opt.tol.min_actuation = opt.tol.min_constraint = 2.0547e-81;
+  const Vec3<double> q = Vec3<double>::Constant(2.0547e-81), qd(1.0, 0.5, -0.2);
+  for (const double r : {1e-13, 1e-10, 1e-6}) {
+    p.r = p.h = r;
+    ASSERT_EQ(rps3::RPS3Model<double>::create(p, m), Status::Ok) << r;
+    Mat3<double> C;
+    Vec3<double> h, g;
+    ASSERT_EQ(coriolis_matrix<Tr>(m, q, qd, C, opt), Status::Ok) << r;
+    ASSERT_EQ(bias<Tr>(m, q, qd, h, opt), Status::Ok) << r;
+    ASSERT_EQ(gravity_torques<Tr>(m, q, g, opt), Status::Ok) << r;
+    const Vec3<double> hg = h - g;
+    EXPECT_LE((C * qd - hg).cwiseAbs().maxCoeff(), 1e-6 * hg.cwiseAbs().maxCoeff()) << r;
+  }
+  for (const char* which : {"r", "h", "l0", "l2"}) {
+    rps3::RPS3Params<double> q2 = rps3::staicu_example<double>();
+    double& v = which[0] == 'r' ? q2.r : which[0] == 'h' ? q2.h : which[1] == '0' ? q2.l0 : q2.l2;
+    v = 1e-15;  // under 64 eps of whichever length is then the largest (>= 0.95 m)
+    EXPECT_EQ(rps3::RPS3Model<double>::create(q2, m), Status::InvalidParameters) << which;
+  }
+  // float: the same rule in float's precision
+  rps3::RPS3Params<float> pf = rps3::staicu_example<float>();
+  pf.r = 1e-6f;
+  rps3::RPS3Model<float> mf;
+  EXPECT_EQ(rps3::RPS3Model<float>::create(pf, mf), Status::InvalidParameters);
+  pf.r = 1e-4f;
+  EXPECT_EQ(rps3::RPS3Model<float>::create(pf, mf), Status::Ok);
+  // The Carpal Wrist: a base radius at or under 64 eps of l (and the converse).
+  carpal::CarpalParams<double> c = carpal::canfield1997_prototype<double>();
+  carpal::CarpalModel<double> mc;
+  c.b = carpal::length_precision(c);
+  EXPECT_EQ(carpal::CarpalModel<double>::create(c, mc), Status::InvalidParameters);
+  c.b = 2 * carpal::length_precision(c);
+  EXPECT_EQ(carpal::CarpalModel<double>::create(c, mc), Status::Ok);
+  c = carpal::canfield1997_prototype<double>();
+  c.l = 1e-20;
+  EXPECT_EQ(carpal::CarpalModel<double>::create(c, mc), Status::InvalidParameters);
+}
+
+// timing_fuzz (session 9, campaign seed 14, 1,383 s): a float Carpal Wrist joint plan capped at
+// sd_max = 1.08e-19 and asked to end at 40 returned Ok with sd = 40 at its last grid point: the
+// backward pass fixes x there to end_speed^2 and nothing compared it with the cap. A start or
+// end speed above sd_max contradicts the options: InvalidParameters, the plan left empty; at
+// the cap exactly it plans, and no grid point goes above the cap.
+TEST(FuzzRegression, TimingEndSpeedAboveTheSpeedCapIsRefused) {
+  using Lim = SmallFloatPlan::Lim;
+  static SmallFloatPlan fx;
+  ASSERT_TRUE(fx.ready);
+  auto& planner = fx.planner;
+  const Lim lim = Lim::symmetric(Lim::VecN::Constant(40.0f));
+  for (const float cap : {1.0842e-19f, 0.05f, 2.0f}) {
+    fx.opt = timing::Options<float>();
+    fx.opt.grid = 12;
+    fx.opt.sd_max = cap;
+    for (int which = 0; which < 2; ++which) {
+      float& speed = which == 0 ? fx.opt.start_speed : fx.opt.end_speed;
+      speed = std::nextafter(cap, 1e30f);
+      EXPECT_EQ(fx.plan(lim).status, timing::Status::InvalidParameters) << cap << " " << which;
+      EXPECT_EQ(planner.grid(), 0);
+      EXPECT_EQ(planner.duration(), 0.0f);
+      speed = 40.0f;
+      EXPECT_EQ(fx.plan(lim).status, timing::Status::InvalidParameters) << cap << " " << which;
+      speed = cap;  // at the cap: plans (or is infeasible by the torque limits), never above it
+      const timing::Report<float> r = fx.plan(lim);
+      if (timing::ok(r.status))
+        for (int i = 0; i <= planner.grid(); ++i) EXPECT_LE(planner.sd(i), cap * (1 + 1e-6f)) << cap << " " << i;
+      speed = 0.0f;
+    }
+  }
+  fx.opt = timing::Options<float>();
+  fx.opt.grid = 12;
+}
+
 // timing_fuzz (session 6, campaign seed 8, 96,532 executions): a double 3-RPS joint path of
 // 2.2e-307 rad at 12 grid points had steps of 1.9e-308, among the subnormals; the LPs'
 // x + 2 ds u lost their relative rounding and the plan decelerated at 8.5e19 against a torque
