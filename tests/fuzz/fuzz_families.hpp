@@ -5,7 +5,9 @@
 // options (method, tolerances, negative ones included), and the joint range a mapped input
 // draws from. Family index: 0 Delta, 1 3-RPS revolute, 2 3-RPS prismatic, 3 Carpal Wrist.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "fuzz_common.hpp"  // tests/fuzz/ on the include path
@@ -28,6 +30,8 @@ struct Family<S, 0> {
   // The forward kinematics is closed-form: two kernel calls at one joint state see one pose.
   static double solve_tolerance(const Options&) { return 0; }
   static double q_scale(const Model&) { return 1.0; }  // angles [rad]
+  // How much a formulation may lose beyond S's rounding at q (Family<S, 3>): nothing known here.
+  static double route_amplification(const Model&, const pardyn::Vec3<S>&, const Options&) { return 1; }
   static bool read(Reader& in, bool raw, bool params, Model& m, Options& opt) {
     if (params) {
       pardyn::delta::DeltaParams<S> q;
@@ -65,6 +69,7 @@ struct RPS3Family {
   // 1e-4): two kernel calls at one joint state each solve it and see poses that far apart, so a
   // check that compares them allows that much more (relative) than the rounding of S.
   static double solve_tolerance(const Options& opt) { return std::max(0.0, double(opt.fk.tolerance)); }
+  static double route_amplification(const Model&, const pardyn::Vec3<S>&, const Options&) { return 1; }
   // The joints' natural size: 1 rad for the revolute scheme, the robot's size for the prismatic.
   static double q_scale(const Model& m) {
     if (A == pardyn::rps3::Actuation::Revolute) return 1.0;
@@ -110,6 +115,22 @@ struct Family<S, 3> {
   static constexpr double x_lo = -3.2, x_hi = 3.2;  // (alpha, beta, plunge)
   static double solve_tolerance(const Options&) { return 0; }  // closed-form forward kinematics
   static double q_scale(const Model&) { return 1.0; }  // angles [rad]
+  // The virtual-work route solves with G_s twice (the rates, then the acceleration bias) and
+  // keeps about 1e-3 eps / m^2 relative in h at a parallel measure m (docs/carpal.md,
+  // "Singularities"): with the tolerances fuzzed below the default (sqrt(eps) in float), a pose
+  // near the parallel singularity gives h and C that far from the Lagrangian's. Returns
+  // max(1, eps / m^2) (capped at 1e30) for virtual work, 1 for the Lagrangian (accurate there).
+  static double route_amplification(const Model& m, const pardyn::Vec3<S>& q, const Options& opt) {
+    if (opt.method == pardyn::carpal::Method::Lagrange) return 1;
+    pardyn::carpal::CarpalPose<S> pose;
+    pardyn::carpal::Tolerances<S> none;
+    none.min_serial = none.min_parallel = none.min_normal_z = none.min_constraint = S(0);
+    if (!ok(pardyn::carpal::forward_kinematics(m, q, pose, none))) return 1;
+    (void)pardyn::carpal::factorize(m, pose, none);
+    const double measure = double(pose.parallel_measure);
+    const double amp = double(std::numeric_limits<S>::epsilon()) / (measure * measure);
+    return std::isfinite(amp) ? std::min(1e30, std::max(1.0, amp)) : 1e30;
+  }
   static bool read(Reader& in, bool raw, bool params, Model& m, Options& opt) {
     if (params) {
       pardyn::carpal::CarpalParams<S> q = pardyn::carpal::canfield1997_prototype<S>();

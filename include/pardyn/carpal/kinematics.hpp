@@ -13,11 +13,24 @@
 namespace pardyn {
 namespace carpal {
 
+// max(1e-6, sqrt(eps)): 1e-6 in double, 3.5e-4 in float (Tolerances::min_parallel).
+template <class S>
+S default_min_parallel() noexcept {
+  using std::sqrt;
+  const S root = S(sqrt(Eigen::NumTraits<S>::epsilon()));
+  return root > S(1e-6) ? root : S(1e-6);
+}
+
 // Thresholds below which a configuration is reported Singular.
 template <class S>
 struct Tolerances {
   S min_serial = S(1e-4);    // min_i |N . dm_i/dth_i| / l: a node moving within the midplane
-  S min_parallel = S(1e-6);  // scale-free |det| of dg/ds: midplane nodes (nearly) collinear
+  // Scale-free |det| of dg/ds: midplane nodes (nearly) collinear. At least sqrt(eps): the
+  // virtual-work route solves with G_s for the rates and again for the acceleration bias, and
+  // loses digits in h as the measure falls (docs/carpal.md, "Singularities"; derivatives_fuzz,
+  // session 10, seed 16: the float prototype at a measure of 4.5e-6, accepted by 1e-6, gave
+  // h - g 2.5 times too large; double keeps 1e-8 there, the Lagrangian 3e-6 in float).
+  S min_parallel = default_min_parallel<S>();
   S min_normal_z = S(1e-6);  // N_3 (plunge undefined when the midplane contains the base normal)
   S min_constraint = S(1e-6);  // constraint_measure: the plate not held with the actuators locked
 };

@@ -356,6 +356,54 @@ TEST(FuzzRegression, LengthBelowTheRobotsPrecisionIsRefused) {
   EXPECT_EQ(carpal::CarpalModel<double>::create(c, mc), Status::InvalidParameters);
 }
 
+// h - g of a Carpal Wrist in its scalar S at a double state, in double.
+template <class S>
+Vec3<double> carpal_bias_less_gravity(const carpal::CarpalModel<S>& model, const Vec3<double>& qd, const Vec3<double>& q,
+                                      carpal::Method method, bool tolerances_off, Status& st) {
+  carpal::DynamicsOptions<S> o;
+  o.method = method;
+  if (tolerances_off) o.tol.min_serial = o.tol.min_parallel = o.tol.min_normal_z = o.tol.min_constraint = S(0);
+  Vec3<S> h, g;
+  st = bias<carpal::CarpalTraits<S>>(model, q.cast<S>(), qd.cast<S>(), h, o);
+  if (ok(st)) st = gravity_torques<carpal::CarpalTraits<S>>(model, q.cast<S>(), g, o);
+  return Vec3<double>((h - g).template cast<double>());
+}
+
+// derivatives_fuzz (session 10, campaign seed 16, 674 s): the float prototype wrist at
+// theta = (1, 1.9297, 1.2697), a parallel measure of 4.5e-6 that the default min_parallel of
+// 1e-6 accepted: virtual work gave h - g = (-81.6, -1.9, -62.1) where double and float's own
+// Lagrangian give (-31.8, -0.80, -25.0), and C qd missed both. The route solves with G_s for
+// the rates and again for the bias (docs/carpal.md, "Singularities"). Float's default is now
+// sqrt(eps) = 3.5e-4: that pose is Singular; double (1e-6) computes it to 1e-8, and the
+// Lagrangian keeps float's 1e-6 at any measure.
+TEST(FuzzRegression, FloatCarpalNearItsParallelSingularity) {
+  EXPECT_FLOAT_EQ(carpal::Tolerances<float>().min_parallel, std::sqrt(std::numeric_limits<float>::epsilon()));
+  EXPECT_EQ(carpal::Tolerances<double>().min_parallel, 1e-6);
+  const carpal::CarpalModel<float> mf;
+  const carpal::CarpalModel<double> md;
+  const Vec3<double> qd(-0.597436488, -2.84637213, -3.0);
+  Status st;
+  const Vec3<double> q(1.0, 1.92970169, 1.26971853);
+  carpal_bias_less_gravity(mf, qd, q, carpal::Method::VirtualWork, false, st);
+  EXPECT_EQ(st, Status::Singular);  // float's default refuses the pose
+  const Vec3<double> ref = carpal_bias_less_gravity(md, qd, q, carpal::Method::Lagrange, false, st);
+  ASSERT_EQ(st, Status::Ok);
+  EXPECT_NEAR(ref(0), -31.8251, 1e-3);
+  const Vec3<double> vw = carpal_bias_less_gravity(md, qd, q, carpal::Method::VirtualWork, false, st);
+  ASSERT_EQ(st, Status::Ok);
+  EXPECT_LE((vw - ref).cwiseAbs().maxCoeff(), 1e-6 * ref.cwiseAbs().maxCoeff());
+  const Vec3<double> lf = carpal_bias_less_gravity(mf, qd, q, carpal::Method::Lagrange, true, st);
+  ASSERT_EQ(st, Status::Ok);
+  EXPECT_LE((lf - ref).cwiseAbs().maxCoeff(), 1e-4 * ref.cwiseAbs().maxCoeff());
+  // Above float's default (a measure of 9.1e-4 at theta_0 = 0.99): Ok, to two digits.
+  const Vec3<double> q2(0.99, 1.92970169, 1.26971853);
+  const Vec3<double> ref2 = carpal_bias_less_gravity(md, qd, q2, carpal::Method::Lagrange, false, st);
+  ASSERT_EQ(st, Status::Ok);
+  const Vec3<double> vw2 = carpal_bias_less_gravity(mf, qd, q2, carpal::Method::VirtualWork, false, st);
+  ASSERT_EQ(st, Status::Ok);
+  EXPECT_LE((vw2 - ref2).cwiseAbs().maxCoeff(), 3e-2 * ref2.cwiseAbs().maxCoeff());
+}
+
 // timing_fuzz (session 9, campaign seed 14, 1,383 s): a float Carpal Wrist joint plan capped at
 // sd_max = 1.08e-19 and asked to end at 40 returned Ok with sd = 40 at its last grid point: the
 // backward pass fixes x there to end_speed^2 and nothing compared it with the cap. A start or

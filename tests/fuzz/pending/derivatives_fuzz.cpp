@@ -82,7 +82,9 @@ void run(Reader& in, std::uint8_t flags) {
     amplification = lu.isInvertible() ? std::max(1.0, amax(Md) * amax(Eigen::Matrix3d(lu.inverse()))) : 1e30;
     if (!(amplification < 1e30)) amplification = 1e30;  // finite: a zero scale times it stays 0
   }
-  const double cross = tol + Fam::solve_tolerance(opt) * amplification;
+  // And what the formulation itself may lose near a singularity the fuzzed tolerances let
+  // through (the Carpal Wrist's virtual work near its parallel singularity: session 10, seed 16).
+  const double cross = (tol + Fam::solve_tolerance(opt) * amplification) * Fam::route_amplification(m, q, opt);
   if (ok(st) && ok(sm)) {
     const double scale = std::max(amax(M), amax(dqdd));
     PARDYN_FUZZ_CHECK(amax(dqdd - M) <= 10 * cross * scale, "dtau/dqdd = M");
