@@ -302,6 +302,42 @@ TEST(FuzzRegression, TimingSampleAtAGridTimeIsThatGridPoint) {
   EXPECT_EQ(sm.s, fx.path.length());
 }
 
+// timing_fuzz (session 9, campaign seed 13): the paper's 3-RPS in float on a joint path of
+// 6.3e-30 rad (two samples), no limit but the default speed cap. x reached the cap (1e8) in the
+// first interval, u = 1e8 / 1e-30 stayed finite and so did every coefficient, but the torque
+// a u + b x + c at grid point 0 was -inf: the plan returned Ok and its sample there had
+// tau = -inf (on 80235fb). `run` now checks the motion at every grid point: NonFiniteInput
+// at interval 0, the plan empty.
+TEST(FuzzRegression, TimingPlanWhoseTorqueOverflowsAtAGridPointIsRefused) {
+  using Tr = rps3::RPS3Traits<float, rps3::Actuation::Revolute>;
+  const rps3::RPS3Model<float> m;
+  const float pts[6] = {0x1.0acp-135f, 0x1.088p-135f, 0x1.5088p-131f, 0x1.fap-142f, 0x1.44p-143f, -0x1.00008p-97f};
+  timing::CubicPath<float, 3, 8> path;
+  ASSERT_EQ(path.fit(pts, 2, 0), timing::Status::Ok);
+  EXPECT_NEAR(path.length(), 6.31e-30f, 1e-32f);
+  static timing::TimeOptimal<Tr, 16> planner;
+  const timing::Limits<float, 3, 3> lim;  // no limit
+  timing::Options<float> opt;
+  opt.grid = 12;
+  const timing::Report<float> r = planner.plan_joint(m, path, lim, opt);
+  EXPECT_EQ(r.status, timing::Status::NonFiniteInput);
+  EXPECT_EQ(r.index, 0);
+  EXPECT_EQ(planner.grid(), 0);
+  EXPECT_EQ(planner.duration(), 0.0f);
+  timing::TimeOptimal<Tr, 16>::Sample sm;
+  EXPECT_NE(planner.sample(0.0f, sm), timing::Status::Ok);
+  EXPECT_TRUE(sm.tau.isZero(0));
+  // The same path scaled to 6e-3 rad plans, and every grid sample is finite.
+  float big[6];
+  for (int k = 0; k < 6; ++k) big[k] = pts[k] * 1e27f;
+  ASSERT_EQ(path.fit(big, 2, 0), timing::Status::Ok);
+  ASSERT_EQ(planner.plan_joint(m, path, lim, opt).status, timing::Status::Ok);
+  for (int i = 0; i <= planner.grid(); ++i) {
+    ASSERT_EQ(planner.sample(planner.time(i), sm), timing::Status::Ok) << i;
+    EXPECT_TRUE(sm.tau.allFinite()) << i;
+  }
+}
+
 // derivatives_fuzz (session 9, campaign seed 14): a double 3-RPS (Lagrange, tolerances off) with
 // a platform of r = h = 2.05e-81 m on legs of 0.95 m and a base of 2e-7 m. The platform's
 // orientation moves through 1 / r (|M| = 6e146), and below r ~ 1e-50 the dual-number dM/dq lost
