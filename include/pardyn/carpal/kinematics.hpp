@@ -13,12 +13,11 @@
 namespace pardyn {
 namespace carpal {
 
-// max(1e-6, sqrt(eps)): 1e-6 in double, 3.5e-4 in float (Tolerances::min_parallel).
+// max(1e-6, sqrt(eps)) (Tolerances::min_parallel): 1e-6 in double, sqrt(2^-23) = 3.45e-4 in
+// float and its duals; a constant, no sqrt per default-constructed Tolerances.
 template <class S>
 S default_min_parallel() noexcept {
-  using std::sqrt;
-  const S root = S(sqrt(Eigen::NumTraits<S>::epsilon()));
-  return root > S(1e-6) ? root : S(1e-6);
+  return Eigen::NumTraits<S>::epsilon() > S(1e-12) ? S(3.4526698e-4) : S(1e-6);
 }
 
 // Thresholds below which a configuration is reported Singular.
