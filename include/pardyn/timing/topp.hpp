@@ -271,6 +271,27 @@ class TimeOptimal {
     }
   }
 
+  // Whether every row of this point (at any d2 <= w) and the Bernstein combinations of
+  // build_rows (up to three times a row's coefficients) stay in the scalar's range. Near its top
+  // they overflowed and the row became another: a float rotor of 2e35 kg m^2 through a gear of
+  // 30 (A, B ~ 1e38) made 2 m.alpha infinite, and a plan's torque went 20 % below its limit at
+  // a grid point (timing_fuzz, session 10, campaign seed 15).
+  bool rows_in_range(const Point& pt, S w) const noexcept {
+    using std::abs;
+    S sum = S(0);
+    for (int k = 0; k < N; ++k) {
+      const S A = pt.a(k) + arm_(k) * pt.dq(k), B = pt.b(k) + arm_(k) * pt.ddq(k);
+      const S t = abs(A) + w * abs(B) + abs(pt.c(k));
+      sum += t + (S(1) + w) * pt.dq(k) * pt.dq(k);
+      if (lim_.use_motors) {
+        const sim::DCMotorParams<S>& m = lim_.motor[k];
+        sum += abs(m.R / (m.gear * m.Kt)) * t;
+      }
+    }
+    for (int k = 0; k < P; ++k) sum += abs(pt.dp(k)) + w * abs(pt.ddp(k)) + (S(1) + w) * pt.dp(k) * pt.dp(k);
+    return pardyn::detail::is_finite(S(4) * sum);
+  }
+
   // Rows of one constraint point at 2 (s - s_i) = d2, a fraction frac of interval i.
   template <class RS>
   void add_point(const Point& pt, S d2, S frac, int i, bool voltage, RS& rs) const noexcept {
@@ -468,11 +489,16 @@ class TimeOptimal {
     }
     // The path's coefficients at every constraint point; at rest (gravity alone) every limit must hold.
     const int npts = ng_ * sub_;
+    // The largest 2 (s - s_i) of any row (build_rows), for the range test below.
+    S w = S(0);
+    for (int i = 0; i < ng_; ++i)
+      if (S(2) * (sg_[i + 1] - sg_[i]) > w) w = S(2) * (sg_[i + 1] - sg_[i]);
     for (int g = 0; g <= npts; ++g) {
       const int gi = g / sub_ < ng_ ? g / sub_ : ng_ - 1;
       const S sg = g == npts ? length : sg_[gi] + (sg_[gi + 1] - sg_[gi]) * S(g - gi * sub_) / S(sub_);
       const Status st = eval_(*this, sg, pts_[g]);
       if (!ok(st)) return fail(st, g / sub_, -1, sg);
+      if (!rows_in_range(pts_[g], w)) return fail(Status::NonFiniteInput, g / sub_, -1, sg);
       for (int k = 0; k < N; ++k) {
         const S c = pts_[g].c(k);
         if ((hi_fin_[k] && c > lim.tau_hi(k)) || (lo_fin_[k] && c < lim.tau_lo(k)))

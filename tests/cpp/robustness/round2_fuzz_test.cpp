@@ -338,6 +338,52 @@ TEST(FuzzRegression, TimingPlanWhoseTorqueOverflowsAtAGridPointIsRefused) {
   }
 }
 
+// timing_fuzz (session 10, campaign seed 15, 3,038 s): a float Carpal Wrist joint path (five
+// samples) under |tau| <= 40 and DC motors, one of whose rotors was 2.2e35 kg m^2 behind a
+// gear of 30: its reflected inertia 2e38, finite, made the rows' A and B ~ 1e38, the
+// Bernstein combination 2 m.alpha overflowed to -inf, the row became another, and the plan
+// (Ok) ran its torque 20 % below tau_lo at a grid point. `run` now refuses a point whose rows
+// leave the scalar's range (NonFiniteInput, with the interval).
+TEST(FuzzRegression, TimingRowsBeyondTheScalarsRangeAreRefused) {
+  using Tr = carpal::CarpalTraits<float>;
+  const carpal::CarpalModel<float> m;
+  const float pts[15] = {0x1p+1f, 0x1p+1f, 0x1.0001f8p+1f, -0x1.0a3d7p+1f, 0x1.0001fap+1f, 0x1.eb851ep+0f,
+                         0x1.947ae2p+1f, 0x1p+1f, 0x1.d70a3ep+0f, 0x1.1eb852p+1f, 0x1p+1f, 0x1.c28f5cp+0f,
+                         0x1.28f5c2p+1f, 0x1.0000fcp+1f, 0x1.ae147ap-126f};
+  timing::CubicPath<float, 3, 8> path;
+  ASSERT_EQ(path.fit(pts, 5, 0), timing::Status::Ok);
+  static timing::TimeOptimal<Tr, 16> planner;
+  auto lim = timing::Limits<float, 3, 3>::symmetric(Vec3<float>::Constant(40.0f));
+  lim.use_motors = true;
+  const float J[3] = {0x1.a36e2ep-18f, 0x1.a36e2ep-14f, 0x1.a9fe2ep+117f};
+  const float b[3] = {0.0f, 0x1p-135f, 0x1.57403p-127f};
+  for (int k = 0; k < 3; ++k) {
+    sim::DCMotorParams<float>& mo = lim.motor[k];
+    mo.R = 1.0f;
+    mo.Kt = 0x1.99999ap-5f;
+    mo.J = J[k];
+    mo.b = b[k];
+    mo.gear = 30.0f;
+    mo.v_supply = 24.0f;
+  }
+  ASSERT_TRUE(lim.valid());
+  timing::Options<float> opt;
+  opt.grid = 12;
+  carpal::DynamicsOptions<float> dyn;
+  dyn.method = carpal::Method::VirtualWork;
+  const timing::Report<float> r = planner.plan_joint(m, path, lim, opt, dyn);
+  EXPECT_EQ(r.status, timing::Status::NonFiniteInput);
+  EXPECT_GE(r.index, 0);
+  EXPECT_EQ(planner.grid(), 0);
+  EXPECT_EQ(planner.duration(), 0.0f);
+  // With that rotor at 1.6e-5 kg m^2 the rows are in range and the passes run (here the
+  // problem is Infeasible at interval 9, a verdict of the LPs, not a range refusal).
+  lim.motor[2].J = 1.6e-5f;
+  const timing::Report<float> r2 = planner.plan_joint(m, path, lim, opt, dyn);
+  EXPECT_NE(r2.status, timing::Status::NonFiniteInput);
+  if (timing::ok(r2.status)) EXPECT_LE(planner.worst_violation(4), 2e-3f);
+}
+
 // derivatives_fuzz (session 9, campaign seed 14): a double 3-RPS (Lagrange, tolerances off) with
 // a platform of r = h = 2.05e-81 m on legs of 0.95 m and a base of 2e-7 m. The platform's
 // orientation moves through 1 / r (|M| = 6e146), and below r ~ 1e-50 the dual-number dM/dq lost
