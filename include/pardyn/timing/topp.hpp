@@ -282,13 +282,17 @@ class TimeOptimal {
     for (int k = 0; k < N; ++k) {
       const S A = pt.a(k) + arm_(k) * pt.dq(k), B = pt.b(k) + arm_(k) * pt.ddq(k);
       const S t = abs(A) + w * abs(B) + abs(pt.c(k));
-      sum += t + (S(1) + w) * pt.dq(k) * pt.dq(k);
+      const S qv = pt.dq(k) * inv_vmax_(k);
+      sum += t + (S(1) + w) * (pt.dq(k) * pt.dq(k) + qv * qv);
       if (lim_.use_motors) {
         const sim::DCMotorParams<S>& m = lim_.motor[k];
         sum += abs(m.R / (m.gear * m.Kt)) * t;
       }
     }
-    for (int k = 0; k < P; ++k) sum += abs(pt.dp(k)) + w * abs(pt.ddp(k)) + (S(1) + w) * pt.dp(k) * pt.dp(k);
+    for (int k = 0; k < P; ++k) {
+      const S pv = pt.dp(k) * inv_pvmax_(k);
+      sum += abs(pt.dp(k)) + w * abs(pt.ddp(k)) + (S(1) + w) * (pt.dp(k) * pt.dp(k) + pv * pv);
+    }
     return pardyn::detail::is_finite(S(4) * sum);
   }
 
@@ -304,9 +308,9 @@ class TimeOptimal {
       const S as = abs(A) + abs(d2 * B);  // the terms of alpha (lp2.hpp, RowSet::add)
       if (hi_fin_[k]) rs.add(A + d2 * B, B, lim_.tau_hi(k) - C, tt, as);
       if (lo_fin_[k]) rs.add(-(A + d2 * B), -B, C - lim_.tau_lo(k), tt, as);
-      if (v_fin_[k]) {
-        const S B2 = pt.dq(k) * pt.dq(k);
-        rs.add(d2 * B2, B2, vmax2_(k), detail::make_tag(Limit::JointVelocity, k));
+      if (v_fin_[k]) {  // (dq / thetad_max)^2 x <= 1: scale-free (dq^2 x <= thetad_max^2 underflowed in float)
+        const S q = pt.dq(k) * inv_vmax_(k), B2 = q * q;
+        rs.add(d2 * B2, B2, S(1), detail::make_tag(Limit::JointVelocity, k));
       }
       if (voltage) {
         const sim::DCMotorParams<S>& m = lim_.motor[k];
@@ -334,9 +338,10 @@ class TimeOptimal {
       }
     }
     for (int k = 0; k < P; ++k) {
-      if (pv_fin_[k]) {
-        const S B2 = pt.dp(k) * pt.dp(k);
-        rs.add(d2 * B2, B2, pvmax2_(k), detail::make_tag(Limit::PathVelocity, k));
+      if (pv_fin_[k]) {  // (dp / pd_max)^2 x <= 1 (timing_fuzz, session 10, seed 16: a float pd_max of
+        // 2.1e-27 and dp of 1.5e-25, whose squares underflowed to 0: the row read 0 <= 0)
+        const S q = pt.dp(k) * inv_pvmax_(k), B2 = q * q;
+        rs.add(d2 * B2, B2, S(1), detail::make_tag(Limit::PathVelocity, k));
       }
       if (pa_fin_[k]) {
         const S A = pt.dp(k), B = pt.ddp(k);
@@ -480,12 +485,12 @@ class TimeOptimal {
       hi_fin_[k] = pardyn::detail::is_finite(lim.tau_hi(k));
       lo_fin_[k] = pardyn::detail::is_finite(lim.tau_lo(k));
       v_fin_[k] = pardyn::detail::is_finite(lim.thetad_max(k));
-      vmax2_(k) = lim.thetad_max(k) * lim.thetad_max(k);
+      inv_vmax_(k) = v_fin_[k] ? S(1) / lim.thetad_max(k) : S(0);
     }
     for (int k = 0; k < P; ++k) {
       pv_fin_[k] = pardyn::detail::is_finite(lim.pd_max(k));
       pa_fin_[k] = pardyn::detail::is_finite(lim.pdd_max(k));
-      pvmax2_(k) = lim.pd_max(k) * lim.pd_max(k);
+      inv_pvmax_(k) = pv_fin_[k] ? S(1) / lim.pd_max(k) : S(0);
     }
     // The path's coefficients at every constraint point; at rest (gravity alone) every limit must hold.
     const int npts = ng_ * sub_;
@@ -562,8 +567,8 @@ class TimeOptimal {
   S cg_[MaxGrid][kCacheRows], ck_[MaxGrid][kCacheRows];
   int cn_[MaxGrid] = {};
   Lim lim_;
-  VecN arm_ = VecN::Zero(), vmax2_ = VecN::Zero();
-  VecP pvmax2_ = VecP::Zero();
+  VecN arm_ = VecN::Zero(), inv_vmax_ = VecN::Zero();  // 1 / the speed limits (0 where none)
+  VecP inv_pvmax_ = VecP::Zero();
   bool hi_fin_[N] = {}, lo_fin_[N] = {}, v_fin_[N] = {}, pv_fin_[P] = {}, pa_fin_[P] = {};
   int ng_ = 0, sub_ = 2;
   S xcap_ = S(0);

@@ -384,6 +384,44 @@ TEST(FuzzRegression, TimingRowsBeyondTheScalarsRangeAreRefused) {
   if (timing::ok(r2.status)) EXPECT_LE(planner.worst_violation(4), 2e-3f);
 }
 
+// timing_fuzz (session 10, campaign seed 16, 2,004 s): a float Delta joint path (two samples)
+// with path-speed limits (7.3e-12, 40, 2.1e-27): the plan returned Ok with x = 1,600 where the
+// third allows x <= 1.9e-4 (dp = 1.5e-25): the row dp^2 x <= pd_max^2 had both squares
+// underflow to 0. The rows are now (dp / pd_max)^2 x <= 1 (and the joint-speed ones alike):
+// the plan holds the limit to float's rounding.
+TEST(FuzzRegression, TimingSpeedRowsAreScaleFree) {
+  using Tr = delta::DeltaTraits<float>;
+  const delta::DeltaModel<float> m;
+  const float pts[6] = {0x1.01fap-37f, 0x1.4001fap+5f, 0x1.000042p-63f, 0x1.08p-143f, 0x0p+0f, 0x1.0004p-63f};
+  timing::CubicPath<float, 3, 8> path;
+  ASSERT_EQ(path.fit(pts, 2, 2), timing::Status::Ok);
+  static timing::TimeOptimal<Tr, 16> planner;
+  timing::Limits<float, 3, 3> lim;
+  lim.pd_max = Vec3<float>(0x1.01fap-37f, 0x1.4001fap+5f, 0x1.520042p-89f);
+  ASSERT_TRUE(lim.valid());
+  timing::Options<float> opt;
+  opt.grid = 3;
+  ASSERT_EQ(planner.plan_joint(m, path, lim, opt).status, timing::Status::Ok);
+  double peak = 0;
+  for (int i = 0; i <= planner.grid(); ++i) {
+    const double dp = planner.point(i * opt.subdivisions).dp(2), pv = lim.pd_max(2);
+    peak = std::max(peak, dp * dp * double(planner.x(i)) / (pv * pv));
+  }
+  EXPECT_LE(peak, 1 + 1e-3);
+  EXPECT_GE(peak, 0.99);  // the limit is active: the plan runs at it
+  // The same for a joint-speed limit among float's small numbers: |thetad_0| <= 1e-20 rad/s
+  // on a path whose dq_0 is ~1e-20 of the others'.
+  timing::Limits<float, 3, 3> lv;
+  lv.thetad_max = Vec3<float>(1e-20f, 40.0f, 40.0f);
+  const float pj[6] = {1e-20f, 0.0f, 0.0f, 2e-20f, 0.2f, 0.1f};
+  ASSERT_EQ(path.fit(pj, 2, 2), timing::Status::Ok);
+  ASSERT_EQ(planner.plan_joint(m, path, lv, opt).status, timing::Status::Ok);
+  for (int i = 0; i <= planner.grid(); ++i) {
+    const double dq = planner.point(i * opt.subdivisions).dq(0);
+    EXPECT_LE(dq * dq * double(planner.x(i)), 1e-40 * (1 + 1e-3)) << i;
+  }
+}
+
 // derivatives_fuzz (session 9, campaign seed 14): a double 3-RPS (Lagrange, tolerances off) with
 // a platform of r = h = 2.05e-81 m on legs of 0.95 m and a base of 2e-7 m. The platform's
 // orientation moves through 1 / r (|M| = 6e146), and below r ~ 1e-50 the dual-number dM/dq lost
