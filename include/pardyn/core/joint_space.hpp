@@ -65,6 +65,22 @@ struct has_gravity<Traits, std::void_t<decltype(Traits::gravity(std::declval<con
                                                                  std::declval<typename Traits::JointVector&>()))>>
     : std::true_type {};
 
+// Optional part of the contract: static Status path_terms(const Model&, const Configuration&,
+// const JointVector& dq, const JointVector& ddq, const Options&, JointVector& a, JointVector& b)
+// forms a = M(q) dq and b = M(q) ddq + C(q, dq) dq together (the Delta's one pass over its legs);
+// else they are efforts(q, 0, dq) - g and efforts(q, dq, ddq) - g.
+template <class Traits, class = void>
+struct has_path_terms : std::false_type {};
+template <class Traits>
+struct has_path_terms<Traits, std::void_t<decltype(Traits::path_terms(
+                                  std::declval<const typename Traits::Model&>(),
+                                  std::declval<const typename Traits::Configuration&>(),
+                                  std::declval<const typename Traits::JointVector&>(),
+                                  std::declval<const typename Traits::JointVector&>(),
+                                  std::declval<const typename Traits::Options&>(),
+                                  std::declval<typename Traits::JointVector&>(),
+                                  std::declval<typename Traits::JointVector&>()))>> : std::true_type {};
+
 }  // namespace detail
 
 // g(q) of a configured pose: the family's closed form when its traits have one, else the
@@ -79,6 +95,28 @@ Status configured_gravity(const typename Traits::Model& model, const typename Tr
   else
     st = Traits::efforts(model, cfg, V::Zero(), V::Zero(), opt, g);
   if (!ok(st)) g.setZero();
+  return st;
+}
+
+// The terms of the torque along a path at a configured pose (timing/coefficients.hpp): with
+// g = g(q), a = M(q) dq and b = M(q) ddq + C(q, dq) dq, so that at thetad = dq sd and
+// thetadd = dq sdd + ddq sd^2 the efforts are a sdd + b sd^2 + g. The family's path_terms
+// when its traits have them, else two efforts calls minus g.
+template <class Traits>
+Status configured_path_terms(const typename Traits::Model& model, const typename Traits::Configuration& cfg,
+                             const typename Traits::JointVector& dq, const typename Traits::JointVector& ddq,
+                             const typename Traits::Options& opt, typename Traits::JointVector& g,
+                             typename Traits::JointVector& a, typename Traits::JointVector& b) noexcept {
+  using V = typename Traits::JointVector;
+  Status st = configured_gravity<Traits>(model, cfg, opt, g);
+  if constexpr (detail::has_path_terms<Traits>::value) {
+    if (ok(st)) st = Traits::path_terms(model, cfg, dq, ddq, opt, a, b);
+  } else {
+    if (ok(st)) st = Traits::efforts(model, cfg, V::Zero(), dq, opt, a);
+    if (ok(st)) st = Traits::efforts(model, cfg, dq, ddq, opt, b);
+    if (ok(st)) { a -= g; b -= g; }
+  }
+  if (!ok(st)) { g.setZero(); a.setZero(); b.setZero(); }
   return st;
 }
 

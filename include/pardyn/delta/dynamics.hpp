@@ -95,6 +95,14 @@ struct DeltaTraits {
     return Status::Ok;  // overflow is caught by the generic layer's finite check
   }
 
+  // Optional part of the contract: the path terms a = M q', b = M q'' + C(q, q') q' in one
+  // pass (lagrange_path_terms, for every method), used by the planner's joint paths.
+  static Status path_terms(const Model& m, const Configuration& pose, const JointVector& dq, const JointVector& ddq,
+                           const Options& opt, JointVector& a, JointVector& b) noexcept {
+    lagrange_path_terms(m, pose, dq, ddq, opt.forearm, a, b);
+    return Status::Ok;  // overflow is caught by the generic layer's finite check
+  }
+
   // Optional part of the contract, used by the simulator and the generic tests.
   static S kinetic_energy(const Model& m, const Configuration& pose, const JointVector& thetad,
                           const Options& opt) noexcept {

@@ -78,6 +78,34 @@ void lagrange_gravity(const DeltaModel<S>& m, const DeltaPose<S>& pose, const Fo
     tau(i) = two_lambda(i) * pose.legs[i].lever - c.leg_weight * pose.legs[i].tangent.dot(m.gravity());
 }
 
+// The torque's terms along a joint path q(s) (timing/coefficients.hpp): a = M(q) q' and
+// b = M(q) q'' + C(q, q') q', i.e. lagrange() at (thetad, thetadd) = (0, q') and (q', q'')
+// without the weights, in one pass over the legs. At (0, q') the platform's acceleration is
+// J q' = p' itself (the closure bias vanishes with the rates) and the elbows' are t_i q'_i.
+// Two efforts calls minus g(q) cost the Delta's gate plan 17 % of its time (docs/performance.md).
+template <class S>
+void lagrange_path_terms(const DeltaModel<S>& m, const DeltaPose<S>& pose, const In3<S>& dq, const In3<S>& ddq,
+                         const ForearmModel<S>& f, Vec3<S>& a, Vec3<S>& b) noexcept {
+  const detail::LagrangeCoefficients<S> c(m, f);
+  Vec3<S> pd;
+  platform_velocity(pose, dq, pd);  // p' = J q'
+  Vec3<S> pdd;
+  platform_acceleration(pose, pd, dq, ddq, pdd);  // p'' = J q'' + the closure's velocity products
+  Vec3<S> Ep_a = c.platform_inertia * pd, Ep_b = c.platform_inertia * pdd;
+  const Vec3<S> load_a = c.cEP * pd, load_b = c.cEP * pdd;
+  Vec3<S> Eth_a, Eth_b;
+  for (int i = 0; i < 3; ++i) {
+    const LegPose<S>& leg = pose.legs[i];
+    Eth_a(i) = detail::lagrange_leg(c, leg, Vec3<S>(leg.tangent * dq(i)), dq(i), load_a, Ep_a);
+    Eth_b(i) = detail::lagrange_leg(c, leg, elbow_acceleration(leg, dq(i), ddq(i)), ddq(i), load_b, Ep_b);
+  }
+  const Vec3<S> two_lambda_a = pose.rods_inv * Ep_a, two_lambda_b = pose.rods_inv * Ep_b;
+  for (int i = 0; i < 3; ++i) {
+    a(i) = Eth_a(i) + two_lambda_a(i) * pose.legs[i].lever;
+    b(i) = Eth_b(i) + two_lambda_b(i) * pose.legs[i].lever;
+  }
+}
+
 // The same torques from a platform state (p, pd, pdd) straight from the legs' closed form,
 // without the inverse of N or the full DeltaMotion: the inverse-dynamics path of a servo loop.
 // Two passes over the legs: positions and every check, then the rates (docs/performance.md:

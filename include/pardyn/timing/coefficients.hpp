@@ -5,7 +5,8 @@
 //   tau = a(s) sdd + b(s) sd^2 + c(s),  a = M q' = tau(q, 0, q') - c,
 //   b = M q'' + C(q, q') = tau(q, q', q'') - c,  c = g(q) = tau(q, 0, 0):
 // three inverse-dynamics calls at one configured pose (c from the family's closed form when
-// it has one: configured_gravity), no finite differences.
+// it has one: configured_gravity; a and b together when it has path_terms, as the Delta does:
+// configured_path_terms), no finite differences.
 #include <Eigen/Core>
 
 #include "pardyn/core/joint_space.hpp"
@@ -39,16 +40,14 @@ Status joint_path_point(const typename Traits::Model& model, const typename Trai
   using V = typename Traits::JointVector;
   typename Traits::Configuration cfg;
   pardyn::Status st = configure_checked<Traits>(model, q, cfg, opt);
-  V t0, ta, tb;
-  if (ok(st)) st = configured_gravity<Traits>(model, cfg, opt, t0);
-  if (ok(st)) st = Traits::efforts(model, cfg, V::Zero(), dq, opt, ta);
-  if (ok(st)) st = Traits::efforts(model, cfg, dq, ddq, opt, tb);
+  V g, a, b;
+  if (ok(st)) st = configured_path_terms<Traits>(model, cfg, dq, ddq, opt, g, a, b);
   if (!ok(st)) { out.set_zero(); return from_kernel(st); }
   out.p = q; out.dp = dq; out.ddp = ddq;
   out.q = q; out.dq = dq; out.ddq = ddq;
-  out.c = t0;
-  out.a = ta - t0;
-  out.b = tb - t0;
+  out.c = g;
+  out.a = a;
+  out.b = b;
   if (!out.finite()) { out.set_zero(); return Status::NonFiniteInput; }
   return Status::Ok;
 }

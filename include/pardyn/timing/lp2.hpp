@@ -52,6 +52,22 @@ struct RowSet {
   }
 };
 
+// Rows as RowSet::add keeps them (alpha within rounding of its terms is zero) but without
+// the bounds g, k on u: the points' rows that only enter build_rows's Bernstein combinations.
+template <class S, int Max>
+struct RawRows {
+  Row<S> r[Max];
+  int n = 0;
+  void clear() noexcept { n = 0; }
+  void add(S alpha, S beta, S gamma, int tag, S ascale = S(-1)) noexcept {
+    if (n >= Max) return;
+    using std::abs;
+    if (!(ascale >= S(0))) ascale = abs(alpha);
+    if (abs(alpha) <= S(32) * std::numeric_limits<S>::epsilon() * ascale) alpha = S(0);
+    r[n++] = Row<S>{alpha, beta, gamma, S(0), S(0), tag, ascale};
+  }
+};
+
 template <class S>
 struct URange {
   S lo, hi;

@@ -82,11 +82,20 @@ class CubicPath {
 
   // y(s), y'(s), y''(s); s is clamped to [0, length()]; zero for a NaN s or an empty path.
   void evaluate(S s, Point& y, Point& dy, Point& ddy) const noexcept {
+    int hint = -1;
+    evaluate(s, y, dy, ddy, hint);
+  }
+  // The same, with a cursor for points evaluated in order (the planner's grid): `hint` is the
+  // segment of the previous call (any value: none), updated. The segment is the binary
+  // search's, found in O(1) when s is in the hint's segment or the next: the search's
+  // unpredictable branches took 8 % of a Delta plan's time for 5 % of its instructions.
+  void evaluate(S s, Point& y, Point& dy, Point& ddy, int& hint) const noexcept {
     if (n_ < 2 || !(s == s)) { y.setZero(); dy.setZero(); ddy.setZero(); return; }
     if (s < S(0)) s = S(0);
     if (s > t_[n_ - 1]) s = t_[n_ - 1];
-    const int k = segment(s);
-    const S h = t_[k + 1] - t_[k], ih = S(1) / h;
+    const int k = segment(s, hint);
+    hint = k;
+    const S h = t_[k + 1] - t_[k], ih = inv_h_[k];  // 1 / h, formed by fit (a division on the critical path)
     // In the segment's own coordinates a = (t_{k+1} - s) / h, b = (s - t_k) / h in [0, 1]:
     // the textbook form's A^3 / h (A = a h, a length cubed) overflowed float for a path longer
     // than ~1e13 (timing_fuzz), and M h is the size of a length.
@@ -100,8 +109,14 @@ class CubicPath {
   }
 
  private:
-  // Segment k with t_k <= s <= t_{k+1} (binary search).
-  int segment(S s) const noexcept {
+  // Whether k is the segment of s: the largest k <= n - 2 with t_k <= s (the binary search's).
+  bool is_segment(int k, S s) const noexcept {
+    return k >= 0 && k + 1 < n_ && t_[k] <= s && (k + 2 == n_ || s < t_[k + 1]);
+  }
+  // Segment k with t_k <= s <= t_{k+1}: the hint or the one after it, else a binary search.
+  int segment(S s, int hint) const noexcept {
+    if (is_segment(hint, s)) return hint;
+    if (is_segment(hint + 1, s)) return hint + 1;
     int lo = 0, hi = n_ - 1;
     while (hi - lo > 1) {
       const int mid = (lo + hi) / 2;
@@ -112,6 +127,7 @@ class CubicPath {
 
   // Natural spline second derivatives M: tridiagonal system (Thomas algorithm), M_0 = M_{n-1} = 0.
   void solve() noexcept {
+    for (int k = 0; k + 1 < n_; ++k) inv_h_[k] = S(1) / (t_[k + 1] - t_[k]);
     m_.col(0).setZero();
     m_.col(n_ - 1).setZero();
     if (n_ == 2) return;
@@ -150,6 +166,7 @@ class CubicPath {
   Eigen::Matrix<S, Dim, MaxSamples> y_ = Eigen::Matrix<S, Dim, MaxSamples>::Zero();
   Eigen::Matrix<S, Dim, MaxSamples> m_ = Eigen::Matrix<S, Dim, MaxSamples>::Zero();
   S t_[MaxSamples] = {};
+  S inv_h_[MaxSamples] = {};  // 1 / (t_{k+1} - t_k), formed by solve() for the current knots
   int n_ = 0;
 };
 

@@ -131,7 +131,8 @@ class TimeOptimal {
       sd = sqrt(x_[ng_]);
     }
     Point pt;
-    const Status st = eval_(*this, s, pt);
+    int hint = -1;
+    const Status st = eval_(*this, s, pt, hint);
     if (!ok(st)) return st;
     out.t = t; out.s = s; out.sd = sd; out.sdd = u;
     const S x = sd * sd;
@@ -201,18 +202,19 @@ class TimeOptimal {
   static constexpr int kCacheRows = 4 * N + 4;  // upper rows of an interval kept for the forward pass
   using Rows = detail::RowSet<S, kMaxRows>;
 
+  // hint: the path's segment cursor (CubicPath::evaluate), for points taken in order.
   template <int MaxSamples>
-  static Status eval_joint(const TimeOptimal& self, S s, Point& pt) noexcept {
+  static Status eval_joint(const TimeOptimal& self, S s, Point& pt, int& hint) noexcept {
     const auto& path = *static_cast<const CubicPath<S, N, MaxSamples>*>(self.path_);
     VecN q, dq, ddq;
-    path.evaluate(s, q, dq, ddq);
+    path.evaluate(s, q, dq, ddq, hint);
     return joint_path_point<Traits>(*self.model_, q, dq, ddq, self.dyn_, pt);
   }
   template <class Task, int MaxSamples>
-  static Status eval_task(const TimeOptimal& self, S s, Point& pt) noexcept {
+  static Status eval_task(const TimeOptimal& self, S s, Point& pt, int& hint) noexcept {
     const auto& path = *static_cast<const CubicPath<S, P, MaxSamples>*>(self.path_);
     VecP x, dx, ddx;
-    path.evaluate(s, x, dx, ddx);
+    path.evaluate(s, x, dx, ddx, hint);
     return task_path_point<Task, P>(*self.model_, x, dx, ddx, self.dyn_, pt);
   }
 
@@ -249,7 +251,7 @@ class TimeOptimal {
     const S step = S(2) * h / S(sub_);  // 2 (s_j - s_i) = j * step
     // Raw rows of the points into rs directly; the middle point's rows are replaced in place by
     // the Bernstein combination once the end point's are known.
-    detail::RowSet<S, kRowsPerPoint> mid;
+    detail::RawRows<S, kRowsPerPoint> mid;
     int start = rs.n;
     add_point(pts_[i * sub_], S(0), S(0), i, voltage, rs);
     const int per = rs.n - start;  // rows per point (the same at every point)
@@ -498,10 +500,13 @@ class TimeOptimal {
     S w = S(0);
     for (int i = 0; i < ng_; ++i)
       if (S(2) * (sg_[i + 1] - sg_[i]) > w) w = S(2) * (sg_[i + 1] - sg_[i]);
+    int hint = -1;
+    const S inv_sub = S(1) / S(sub_);
     for (int g = 0; g <= npts; ++g) {
       const int gi = g / sub_ < ng_ ? g / sub_ : ng_ - 1;
-      const S sg = g == npts ? length : sg_[gi] + (sg_[gi + 1] - sg_[gi]) * S(g - gi * sub_) / S(sub_);
-      const Status st = eval_(*this, sg, pts_[g]);
+      // * (1 / sub): exact, sub is 1 or even and at most MaxSub (a power of two for MaxSub <= 4).
+      const S sg = g == npts ? length : sg_[gi] + (sg_[gi + 1] - sg_[gi]) * S(g - gi * sub_) * inv_sub;
+      const Status st = eval_(*this, sg, pts_[g], hint);
       if (!ok(st)) return fail(st, g / sub_, -1, sg);
       if (!rows_in_range(pts_[g], w)) return fail(Status::NonFiniteInput, g / sub_, -1, sg);
       for (int k = 0; k < N; ++k) {
@@ -575,7 +580,7 @@ class TimeOptimal {
   const Model* model_ = nullptr;
   const void* path_ = nullptr;
   DynOptions dyn_ = {};
-  Status (*eval_)(const TimeOptimal&, S, Point&) = nullptr;
+  Status (*eval_)(const TimeOptimal&, S, Point&, int&) = nullptr;
 };
 
 }  // namespace timing

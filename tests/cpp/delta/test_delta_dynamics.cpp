@@ -122,6 +122,45 @@ TEST(DeltaDynamics, PlatformAndJointStateEntryPointsAgree) {
   }
 }
 
+// The planner's path terms (DeltaTraits::path_terms, one pass over the legs): a = M q' and
+// b = M q'' + C(q, q') q' equal the generic route's two efforts calls minus g, for every
+// method and forearm model, and a equals the closed-form M times q'.
+TEST(DeltaDynamics, PathTermsAreTheEffortsRoute) {
+  for (const auto& model : {DeltaModel<double>(), loaded_robot()}) {
+    DeltaSampler sampler(model, 14);
+    for (const Case& c : kModels) {
+      for (int k = 0; k < 300; ++k) {
+        const Vec3<double> th = sampler.joints(), dq = sampler.vector(2.0), ddq = sampler.vector(20.0);
+        const auto opt = options(c.forearm, static_cast<Method>(k % 3));
+        DeltaPose<double> pose;
+        ASSERT_EQ(Traits::configure(model, th, pose, opt), Status::Ok);
+        Vec3<double> g, a, b, ta, tb;
+        ASSERT_EQ(configured_path_terms<Traits>(model, pose, dq, ddq, opt, g, a, b), Status::Ok);
+        ASSERT_EQ(Traits::efforts(model, pose, Vec3<double>::Zero(), dq, opt, ta), Status::Ok);
+        ASSERT_EQ(Traits::efforts(model, pose, dq, ddq, opt, tb), Status::Ok);
+        const double scale = 1.0 + ta.norm() + tb.norm();
+        EXPECT_LT((a - (ta - g)).norm() / scale, 1e-12) << c.name << " " << k;
+        EXPECT_LT((b - (tb - g)).norm() / scale, 1e-12) << c.name << " " << k;
+        Mat3<double> M;
+        ASSERT_EQ(Traits::mass_matrix(model, pose, opt, M), Status::Ok);
+        EXPECT_LT((a - M * dq).norm() / (1.0 + a.norm()), 1e-12) << c.name << " " << k;
+      }
+    }
+  }
+  // Float: the same terms to float's rounding.
+  const DeltaModel<float> mf;
+  const DynamicsOptions<float> of;
+  DeltaPose<float> pf;
+  const Vec3<float> th(0.2f, -0.1f, 0.4f), dq(1.0f, -0.5f, 0.7f), ddq(3.0f, 2.0f, -4.0f);
+  ASSERT_EQ(DeltaTraits<float>::configure(mf, th, pf, of), Status::Ok);
+  Vec3<float> g, a, b, ta, tb;
+  ASSERT_EQ(configured_path_terms<DeltaTraits<float>>(mf, pf, dq, ddq, of, g, a, b), Status::Ok);
+  ASSERT_EQ(DeltaTraits<float>::efforts(mf, pf, Vec3<float>::Zero(), dq, of, ta), Status::Ok);
+  ASSERT_EQ(DeltaTraits<float>::efforts(mf, pf, dq, ddq, of, tb), Status::Ok);
+  EXPECT_LT((a - (ta - g)).norm() / (1.0f + ta.norm()), 1e-5f);
+  EXPECT_LT((b - (tb - g)).norm() / (1.0f + tb.norm()), 1e-5f);
+}
+
 TEST(DeltaDynamics, JointSpaceTermsEnergyAndStatics) {
   for (const auto& model : {DeltaModel<double>(), loaded_robot()}) {
     DeltaSampler sampler(model, 13);
