@@ -31,7 +31,9 @@ inline int make_tag(Limit l, int index) noexcept { return static_cast<int>(l) * 
 inline Limit tag_limit(int tag) noexcept { return static_cast<Limit>(tag / 16); }
 inline int tag_index(int tag) noexcept { return tag % 16; }
 
-template <class S, int Max>
+// Bounds = false (RawRows): the rows as kept, without their bounds g, k on u (no division): the
+// points' rows that only enter build_rows's Bernstein combinations.
+template <class S, int Max, bool Bounds = true>
 struct RowSet {
   Row<S> r[Max];
   int n = 0;
@@ -47,26 +49,12 @@ struct RowSet {
     using std::abs;
     if (!(ascale >= S(0))) ascale = abs(alpha);
     if (abs(alpha) <= S(32) * std::numeric_limits<S>::epsilon() * ascale) alpha = S(0);
-    const bool a0 = alpha == S(0);
+    const bool a0 = !Bounds || alpha == S(0);
     r[n++] = Row<S>{alpha, beta, gamma, a0 ? S(0) : gamma / alpha, a0 ? S(0) : beta / alpha, tag, ascale};
   }
 };
-
-// Rows as RowSet::add keeps them (alpha within rounding of its terms is zero) but without
-// the bounds g, k on u: the points' rows that only enter build_rows's Bernstein combinations.
 template <class S, int Max>
-struct RawRows {
-  Row<S> r[Max];
-  int n = 0;
-  void clear() noexcept { n = 0; }
-  void add(S alpha, S beta, S gamma, int tag, S ascale = S(-1)) noexcept {
-    if (n >= Max) return;
-    using std::abs;
-    if (!(ascale >= S(0))) ascale = abs(alpha);
-    if (abs(alpha) <= S(32) * std::numeric_limits<S>::epsilon() * ascale) alpha = S(0);
-    r[n++] = Row<S>{alpha, beta, gamma, S(0), S(0), tag, ascale};
-  }
-};
+using RawRows = RowSet<S, Max, false>;
 
 template <class S>
 struct URange {
