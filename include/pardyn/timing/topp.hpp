@@ -372,6 +372,22 @@ class TimeOptimal {
     cn_[i] = n;
   }
 
+  // The forward pass's u at x: U(x), or L(x) where U(x) < L(x) and U's row is below its own
+  // rounding at x. The LP took x for feasible to the rounding of the rows' terms; a row whose
+  // terms are far larger than its bound then gave a u below every lower bound (timing_fuzz,
+  // session 11, seed 19: a float Carpal plan's linearized voltage row, terms 3e-12, bound
+  // -2e-19 from cancellation, under a torque row's -7.5e-34; the plan stopped at mid-path and
+  // broke tau_lo by 25 %). L(x) holds then, and the swamped row within its rounding.
+  static S greedy_u(const Rows& rs, S x, S tol) noexcept {
+    using std::abs;
+    const detail::URange<S> ur = detail::u_range(rs, x);
+    if (ur.hi < ur.lo && ur.jhi >= 0) {
+      const detail::Row<S>& r = rs.r[ur.jhi];
+      if (abs(ur.hi) <= tol * (abs(r.g) + abs(r.k * x))) return ur.lo;
+    }
+    return ur.hi;
+  }
+
   void add_reach(int i, Rows& rs) const noexcept {
     const int tr = detail::make_tag(Limit::Reach, 0);
     const S d2 = S(2) * (sg_[i + 1] - sg_[i]);
@@ -405,16 +421,23 @@ class TimeOptimal {
       x_[i] = x;
       const S d2 = S(2) * (sg_[i + 1] - sg_[i]);
       S uhi;
-      if (cn_[i] >= 0) {  // the interval's upper bounds on u, kept from the backward pass
+      bool all_rows = cn_[i] < 0;
+      if (!all_rows) {  // the interval's upper bounds on u, kept from the backward pass
         uhi = xmax_[i + 1] / d2 - (S(1) / d2) * x;  // the reach row, as RowSet::add divides it
+        int jmin = -1;
         for (int j = 0; j < cn_[i]; ++j) {
           const S v = cg_[i][j] - ck_[i][j] * x;
-          if (v < uhi) uhi = v;
+          if (v < uhi) { uhi = v; jmin = j; }
         }
-      } else {
+        using std::abs;
+        // A bound below its own rounding (its terms cancel at x) may lie below L(x): take the
+        // interval's rows (greedy_u).
+        if (jmin >= 0 && abs(uhi) <= tol * (abs(cg_[i][jmin]) + abs(ck_[i][jmin] * x))) all_rows = true;
+      }
+      if (all_rows) {
         build_rows(i, voltage, rs);
         add_reach(i, rs);
-        uhi = detail::u_range(rs, x).hi;
+        uhi = greedy_u(rs, x, tol);
       }
       S xn = x + d2 * uhi;
       if (xn > xmax_[i + 1]) xn = xmax_[i + 1];

@@ -384,6 +384,65 @@ TEST(FuzzRegression, TimingRowsBeyondTheScalarsRangeAreRefused) {
   if (timing::ok(r2.status)) EXPECT_LE(planner.worst_violation(4), 2e-3f);
 }
 
+// timing_fuzz (session 11, campaign seed 19, 1,787 s; also on session 10's kernels): a float
+// Carpal Wrist joint path (two samples, angles of 9e11 rad) under |tau| <= 40 and DC motors of
+// 9e11 everything (reflected inertia 7.5e35). In the second voltage pass the forward pass at
+// x = 3.69e-24 (the controllable maximum) took u = U(x) = -2.2e-19 from a linearized voltage
+// row whose terms (3e-12) cancelled there, below the torque row's L(x) = -7.5e-34: x + 2 h u
+// went below 0, the plan stopped at mid-path and broke tau_lo by 25 % at grid points 5 and 6.
+// A greedy bound below its own rounding now defers to L(x) (TimeOptimal::greedy_u).
+TEST(FuzzRegression, TimingSwampedBoundDefersToTheLowerBound) {
+  using Tr = carpal::CarpalTraits<float>;
+  using Planner = timing::TimeOptimal<Tr, 16>;
+  const carpal::CarpalModel<float> m;
+  const float pts[6] = {0x1.a6a6a6p+39f, 0x1.a6a6a6p+39f, 0x1.98a6a6p-5f,
+                        0x1.a76e2ep+39f, 0x1.a6a6a6p+39f, 0x1.5ea6a6p+34f};
+  timing::CubicPath<float, 3, 8> path;
+  ASSERT_EQ(path.fit(pts, 2, 0), timing::Status::Ok);
+  static Planner planner;
+  auto lim = timing::Limits<float, 3, 3>::symmetric(Vec3<float>::Constant(40.0f));
+  lim.tau_hi(2) = 0x1.41p+5f;
+  lim.use_motors = true;
+  const float R[3] = {1.0f, 0x1.a6a6a6p+39f, 0x1.a6a6a6p+39f}, Kt[3] = {0x1.a7999ap+39f, 0x1.a6a6a6p+39f, 0x1.96a6a6p+39f},
+              J[3] = {0x1.a6a6a6p+39f, 0x1.4cp-143f, 0x1.a6a6a6p+39f}, b[3] = {0x1.a6a6a6p+39f, 0x1.a6a70cp+39f, 0x1.a6a6a6p+39f},
+              gear[3] = {0x1.a6a6a6p+39f, 0x1.a6a6a2p+39f, 0x1.a6a6a6p+37f};
+  for (int k = 0; k < 3; ++k) {
+    sim::DCMotorParams<float>& mo = lim.motor[k];
+    mo.R = R[k];
+    mo.Kt = Kt[k];
+    mo.J = J[k];
+    mo.b = b[k];
+    mo.gear = gear[k];
+    mo.v_supply = 0x1.a6a6a6p+39f;
+  }
+  ASSERT_TRUE(lim.valid());
+  timing::Options<float> opt;
+  opt.grid = 12;
+  opt.subdivisions = 2;
+  opt.voltage_passes = 2;
+  const timing::Report<float> r = planner.plan_joint(m, path, lim, opt);
+  ASSERT_EQ(r.status, timing::Status::Ok);
+  ASSERT_EQ(planner.grid(), 12);
+  // Every torque within its limits at every grid point, with the u of either adjacent interval
+  // (the harness's check; before the fix: -49.8 and -50.1 N m at points 5 and 6).
+  for (int i = 0; i <= planner.grid(); ++i) {
+    const auto& pt = planner.point(i * opt.subdivisions);
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 && i == planner.grid()) || (side == 1 && i == 0)) continue;
+      const double u = planner.sdd(side == 0 ? i : i - 1), x = planner.x(i);
+      for (int k = 0; k < 3; ++k) {
+        const double arm = double(gear[k]) * double(gear[k]) * double(J[k]);
+        const double A = double(pt.a(k)) + arm * double(pt.dq(k)), B = double(pt.b(k)) + arm * double(pt.ddq(k));
+        const double tau = A * u + B * x + double(pt.c(k));
+        const double size = std::abs(A * u) + std::abs(B * x) + std::abs(double(pt.c(k)));
+        EXPECT_LE(tau, double(lim.tau_hi(k)) + 1e-4 * (size + 40)) << i << " " << k;
+        EXPECT_GE(tau, double(lim.tau_lo(k)) - 1e-4 * (size + 40)) << i << " " << k;
+      }
+    }
+    if (i > 0 && i < planner.grid()) EXPECT_GT(planner.x(i), 0.0f) << i;  // no stop at mid-path (x6 was 0)
+  }
+}
+
 // timing_fuzz (session 10, campaign seed 16, 2,004 s): a float Delta joint path (two samples)
 // with path-speed limits (7.3e-12, 40, 2.1e-27): the plan returned Ok with x = 1,600 where the
 // third allows x <= 1.9e-4 (dp = 1.5e-25): the row dp^2 x <= pd_max^2 had both squares
