@@ -489,9 +489,14 @@ class TimeOptimal {
       // 8: a double path of 2.2e-307 rad at 12 points, steps of 1.9e-308, planned a deceleration
       // of 8.5e19 against a torque limit allowing 23). No grid of the scalar resolves that path
       // (EmptyPath) or that segment (NonMonotonePath: samples that repeat at its resolution).
+      // Nor an interval shorter than 1024 eps of the path's length: one ulp of x over its 2 h
+      // moved the forward pass's u by more than the limits allow (timing_fuzz, session 11, seed
+      // 20: a float interval three ulps of s long, u = 21.3 off by ~5, a torque 1.3 % beyond
+      // tau_lo). Its samples repeat at the path's resolution (NonMonotonePath).
       const S tiny = smallest_resolvable<S>();
+      const S shortest = S(1024) * std::numeric_limits<S>::epsilon() * length;
       for (int i = 0; i < ng_; ++i)
-        if (!((sg_[i + 1] - sg_[i]) / S(sub_) >= tiny))
+        if (!((sg_[i + 1] - sg_[i]) / S(sub_) >= tiny) || !(sg_[i + 1] - sg_[i] >= shortest))
           return fail(length / S(ng_ * sub_) >= tiny ? Status::NonMonotonePath : Status::EmptyPath);
     }
     xcap_ = opt.sd_max * opt.sd_max;

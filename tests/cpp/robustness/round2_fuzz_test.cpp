@@ -443,6 +443,35 @@ TEST(FuzzRegression, TimingSwampedBoundDefersToTheLowerBound) {
   }
 }
 
+// timing_fuzz (session 11, campaign seed 19's successor, seed 20, 1,053 s; also on session 10's
+// kernels): a float Carpal Wrist joint path whose knots put one grid interval three float ulps
+// of s long (1.8e-7 at s = 0.54, in a path of 7e19): x moved four ulps over it, so u = 21.3
+// carried a rounding of ~5 and the torque at grid point 1 was -40.51 against tau_lo = -40. An
+// interval shorter than 1024 eps of the path's length is now refused (NonMonotonePath: its
+// samples repeat at the path's resolution).
+TEST(FuzzRegression, TimingIntervalOfAFewUlpsIsRefused) {
+  using Tr = carpal::CarpalTraits<float>;
+  const carpal::CarpalModel<float> m;
+  const float pts[15] = {0x1.99999ap-3f, 0x1.333334p-2f, 0x1.99999ap-2f, 0x1p-149f, 0x1.34p-142f, 0x1.679a7ep-23f,
+                         0x1.e566p-134f, 0.0f, 0.0f, 0.0f, -0x1p+65f, -0x1.7ep+25f, 0x1.e8p-144f, 0.0f, 0.0f};
+  timing::CubicPath<float, 3, 8> path;
+  ASSERT_EQ(path.fit(pts, 5, 0), timing::Status::Ok);
+  static timing::TimeOptimal<Tr, 16> planner;
+  const auto lim = timing::Limits<float, 3, 3>::symmetric(Vec3<float>::Constant(40.0f));
+  timing::Options<float> opt;
+  opt.grid = 12;
+  const timing::Report<float> r = planner.plan_joint(m, path, lim, opt);
+  EXPECT_EQ(r.status, timing::Status::NonMonotonePath);
+  EXPECT_EQ(planner.grid(), 0);
+  EXPECT_EQ(planner.duration(), 0.0f);
+  // A float path of ordinary samples still plans at the binding's largest grid (4,000).
+  const float ok_pts[9] = {0.2f, 0.3f, 0.4f, 0.25f, 0.35f, 0.45f, 0.3f, 0.3f, 0.5f};
+  ASSERT_EQ(path.fit(ok_pts, 3, 0), timing::Status::Ok);
+  static timing::TimeOptimal<Tr, 4000> fine;
+  opt.grid = 4000;
+  EXPECT_EQ(fine.plan_joint(m, path, lim, opt).status, timing::Status::Ok);
+}
+
 // timing_fuzz (session 10, campaign seed 16, 2,004 s): a float Delta joint path (two samples)
 // with path-speed limits (7.3e-12, 40, 2.1e-27): the plan returned Ok with x = 1,600 where the
 // third allows x <= 1.9e-4 (dp = 1.5e-25): the row dp^2 x <= pd_max^2 had both squares
