@@ -56,6 +56,14 @@ struct RowSet {
 template <class S, int Max>
 using RawRows = RowSet<S, Max, false>;
 
+// A row's bound g - k x below its own rounding at x: its two terms cancel there, and its sign
+// says nothing (timing_fuzz, session 11, seed 19; used by the forward pass).
+template <class S>
+inline bool bound_is_swamped(S g, S k, S x, S tol) noexcept {
+  using std::abs;
+  return abs(g - k * x) <= tol * (abs(g) + abs(k * x));
+}
+
 template <class S>
 struct URange {
   S lo, hi;

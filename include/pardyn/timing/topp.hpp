@@ -379,11 +379,10 @@ class TimeOptimal {
   // -2e-19 from cancellation, under a torque row's -7.5e-34; the plan stopped at mid-path and
   // broke tau_lo by 25 %). L(x) holds then, and the swamped row within its rounding.
   static S greedy_u(const Rows& rs, S x, S tol) noexcept {
-    using std::abs;
     const detail::URange<S> ur = detail::u_range(rs, x);
     if (ur.hi < ur.lo && ur.jhi >= 0) {
       const detail::Row<S>& r = rs.r[ur.jhi];
-      if (abs(ur.hi) <= tol * (abs(r.g) + abs(r.k * x))) return ur.lo;
+      if (detail::bound_is_swamped(r.g, r.k, x, tol)) return ur.lo;
     }
     return ur.hi;
   }
@@ -429,10 +428,9 @@ class TimeOptimal {
           const S v = cg_[i][j] - ck_[i][j] * x;
           if (v < uhi) { uhi = v; jmin = j; }
         }
-        using std::abs;
         // A bound below its own rounding (its terms cancel at x) may lie below L(x): take the
         // interval's rows (greedy_u).
-        if (jmin >= 0 && abs(uhi) <= tol * (abs(cg_[i][jmin]) + abs(ck_[i][jmin] * x))) all_rows = true;
+        if (jmin >= 0 && detail::bound_is_swamped(cg_[i][jmin], ck_[i][jmin], x, tol)) all_rows = true;
       }
       if (all_rows) {
         build_rows(i, voltage, rs);
