@@ -19,36 +19,60 @@ struct ScalarRebind<delta::DeltaTraits<S>, T> {
   // The dual pose at theta from the plain pose at its value (core/derivatives.hpp), in place of
   // the forward kinematics and factorize in T (about 70 % of a dual pass: the Delta's configure
   // is 1,024 of the 1,480 instructions of its inverse dynamics). First-order exact: the
-  // closure n_i . (dp - t_i dtheta_i) = 0 gives dp = J dtheta with J = N^-T diag(d); the legs
-  // are refilled from (p, cos, sin) in T; d(N^-1) = -N^-1 dN N^-1, formed as
-  // X - X (N - N_0) X with X = N_0^-1, whose value is X exactly. The measures keep their plain
-  // values (the plain configure tested them with the same tolerances).
-  static Status lift(const delta::DeltaModel<T>& m, const delta::DeltaPose<S>& plain, const Vec3<T>& theta,
-                     delta::DeltaPose<T>& pose) noexcept {
-    Vec3<T> dtheta, p;
-    for (int i = 0; i < 3; ++i) {
-      dtheta(i) = theta(i) - T(plain.theta(i));  // value 0: the plain pose is at theta's value
-      p(i) = T(plain.p(i));
-    }
+  // closure n_i . (dp - t_i dtheta_i) = 0 gives dp = J dtheta with J = N^-T diag(d); leg i's
+  // vectors of fill_leg (kinematics.hpp) move with dtheta_i as d(cos, sin) = (-sin, cos),
+  // d arm = t, d t = -arm, d n = dp - t, d d = dn . t + n . dt; d(N^-1) = -N^-1 dN N^-1. Every
+  // value is the plain pose's; the derivatives are formed in S, one infinitesimal at a time
+  // (session 12: refilling the legs and the product in T took a third of a Delta
+  // forward_dynamics_derivatives call). The measures keep their plain values (the plain
+  // configure tested them with the same tolerances).
+  template <int N>
+  static Status lift(const delta::DeltaModel<DualVec<S, N>>&, const delta::DeltaPose<S>& plain,
+                     const Vec3<DualVec<S, N>>& theta, delta::DeltaPose<DualVec<S, N>>& pose) noexcept {
+    using D = DualVec<S, N>;
+    using Rates = Eigen::Matrix<S, 3, N>;  // column k: the derivative along eps_k
+    Rates dtheta;
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < N; ++k) dtheta(i, k) = theta(i).d[k];
     Mat3<S> J;
     delta::jacobian(plain, J);
-    for (int i = 0; i < 3; ++i)  // p += J dtheta with J plain (a dual J costs twice)
-      for (int k = 0; k < 3; ++k) p(k) += T(J(k, i)) * dtheta(i);
-    Mat3<T> dN, X;
+    const Rates dp = J * dtheta;
+    const auto set = [](D& x, const S& value, const auto& derivative) noexcept {
+      x.v = value;
+      for (int k = 0; k < N; ++k) x.d[k] = derivative(k);
+    };
+    const auto set3 = [&set](Vec3<D>& x, const Vec3<S>& value, const Rates& derivative) noexcept {
+      for (int r = 0; r < 3; ++r) set(x(r), value(r), derivative.row(r));
+    };
+    set3(pose.p, plain.p, dp);
+    Rates drod[3];
     for (int i = 0; i < 3; ++i) {
       const delta::LegPose<S>& leg = plain.legs[i];
-      const T c = T(leg.cos_theta) - T(leg.sin_theta) * dtheta(i);
-      const T s = T(leg.sin_theta) + T(leg.cos_theta) * dtheta(i);
-      delta::detail::fill_leg(m, i, p, c, s, pose.legs[i]);
-      for (int k = 0; k < 3; ++k) dN(k, i) = pose.legs[i].rod(k) - T(leg.rod(k));
+      delta::LegPose<D>& out = pose.legs[i];
+      const Eigen::Matrix<S, 1, N> dth = dtheta.row(i);
+      const Rates darm = leg.tangent * dth, dtangent = -leg.arm * dth;
+      drod[i] = dp - darm;
+      set(out.cos_theta, leg.cos_theta, Eigen::Matrix<S, 1, N>(-leg.sin_theta * dth));
+      set(out.sin_theta, leg.sin_theta, Eigen::Matrix<S, 1, N>(leg.cos_theta * dth));
+      set3(out.arm, leg.arm, darm);
+      set3(out.tangent, leg.tangent, dtangent);
+      set3(out.rod, leg.rod, drod[i]);
+      set(out.lever, leg.lever,
+          Eigen::Matrix<S, 1, N>(leg.tangent.transpose() * drod[i] + leg.rod.transpose() * dtangent));
     }
+    const Mat3<S>& X = plain.rods_inv;
     for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) X(r, k) = T(plain.rods_inv(r, k));
-    pose.rods_inv = X - X * dN * X;
-    pose.p = p;
+      for (int c = 0; c < 3; ++c) pose.rods_inv(r, c).v = X(r, c);
+    for (int k = 0; k < N; ++k) {
+      Mat3<S> dN;
+      for (int i = 0; i < 3; ++i) dN.col(i) = drod[i].col(k);
+      const Mat3<S> dX = -(X * dN * X);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) pose.rods_inv(r, c).d[k] = dX(r, c);
+    }
     pose.theta = theta;
-    pose.serial_measure = T(plain.serial_measure);
-    pose.parallel_measure = T(plain.parallel_measure);
+    pose.serial_measure = D(plain.serial_measure);
+    pose.parallel_measure = D(plain.parallel_measure);
     return Status::Ok;
   }
 };

@@ -3,6 +3,7 @@
 // task-space derivatives, float, and refused states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include <pardyn/carpal/derivatives.hpp>
@@ -56,6 +57,33 @@ TEST(Derivatives, DeltaJointSpaceEveryForearmModelAndMethod) {
     }
   }
   report_derivatives("delta joint space", count, fd, exact);
+}
+
+// The lifted dual pose (ScalarRebind<DeltaTraits>::lift: closed-form first-order derivatives of
+// the configuration, formed in the plain scalar) against the dual pass through the forward
+// kinematics and factorize in DualVec: two exact routes, 1e-12.
+TEST(Derivatives, DeltaLiftedPoseIsTheDualConfigure) {
+  using Traits = delta::DeltaTraits<double>;
+  const int n = pardyn_test::sample_count(400);
+  double worst = 0.0;
+  for (const auto& m : {delta::DeltaModel<double>(), loaded_delta()}) {
+    pardyn_test::DeltaSampler sampler(m, 43);
+    for (int k = 0; k < n; ++k) {
+      delta::DynamicsOptions<double> o;
+      o.forearm = k % 3 == 0 ? delta::ForearmModel<double>::complete()
+                  : k % 3 == 1 ? delta::ForearmModel<double>::model_A() : delta::ForearmModel<double>::simplified(0.3);
+      o.method = static_cast<delta::Method>((k / 3) % 3);
+      const Vec3d th = sampler.joints(), thd = sampler.vector(2.0), thdd = sampler.vector(20.0);
+      Traits::Configuration cfg;
+      ASSERT_EQ(configure_checked<Traits>(m, th, cfg, o), Status::Ok);
+      Mat3d lq, lqd, cq, cqd;
+      ASSERT_EQ(pardyn::detail::efforts_jacobians<Traits>(m, th, thd, thdd, o, lq, lqd, &cfg), Status::Ok);
+      ASSERT_EQ(pardyn::detail::efforts_jacobians<Traits>(m, th, thd, thdd, o, cq, cqd, nullptr), Status::Ok);
+      worst = std::max({worst, rel_diff(lq, cq), rel_diff(lqd, cqd)});
+    }
+  }
+  std::printf("[delta lifted pose] %d states: worst against the dual configure %.2e\n", 2 * n, worst);
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(Derivatives, DeltaFromPlatformStateMatchesDifferencesAndTheJointRoute) {
