@@ -2,13 +2,15 @@
 // Exact derivatives of the generic joint-space kernels (core/joint_space.hpp) by forward-mode
 // dual numbers (core/dual.hpp) through the family's own scalar-templated kernels; derivations
 // and costs in docs/derivatives.md.
-//   inverse_dynamics_joint_derivatives: dtau/dq, dtau/dqd (one DualVec<S, 2n> pass through
-//     configure + efforts), dtau/dqdd = M(q);
+//   inverse_dynamics_joint_derivatives: dtau/dq, dtau/dqd (the family's closed form when its
+//     traits have efforts_jacobians, else one DualVec<S, 2n> pass through configure + efforts),
+//     dtau/dqdd = M(q);
 //   forward_dynamics_derivatives: qdd = M^-1 (tau - h); differentiating M qdd + h = tau at the
 //     solution, dqdd/dq = -M^-1 dtau/dq, dqdd/dqd = -M^-1 dtau/dqd, dqdd/dtau = M^-1;
 //   coriolis_matrix: C_ij = 1/2 sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k (Christoffel
 //     symbols of the first kind, dM/dq_k by one DualVec<S, n> pass), so that C qd is the velocity
-//     part of h and Mdot - 2C is skew-symmetric;
+//     part of h and Mdot - 2C is skew-symmetric; with a family's closed-form efforts Jacobians,
+//     the same C as 1/2 dh/dqd;
 //   kinetic_energy: T = 1/2 qd^T M(q) qd.
 // A family opts in by specializing ScalarRebind (its traits, model and options in another
 // scalar); delta/, rps3/ and carpal/derivatives.hpp do.
@@ -173,6 +175,22 @@ Status efforts_jacobians(const typename Traits::Model& model, const JointVectorO
   return efforts_jacobians<Traits>(cast, q, qd, qdd, opt, dq, dqd, plain);
 }
 
+// Optional part of the contract: static Status efforts_jacobians(const Model&, const
+// Configuration&, const JointVector& qd, const JointVector& qdd, const Options&, JointMatrix&
+// dtau_dq, JointMatrix& dtau_dqd) forms the efforts' Jacobians in closed form at a configured q
+// (the Delta's lagrange_jacobians); else they come from the dual pass above.
+template <class Traits, class = void>
+struct has_efforts_jacobians : std::false_type {};
+template <class Traits>
+struct has_efforts_jacobians<Traits, std::void_t<decltype(Traits::efforts_jacobians(
+                                         std::declval<const typename Traits::Model&>(),
+                                         std::declval<const typename Traits::Configuration&>(),
+                                         std::declval<const typename Traits::JointVector&>(),
+                                         std::declval<const typename Traits::JointVector&>(),
+                                         std::declval<const typename Traits::Options&>(),
+                                         std::declval<JointMatrix<Traits>&>(), std::declval<JointMatrix<Traits>&>()))>>
+    : std::true_type {};
+
 template <class... M>
 void zero_all(M&... m) noexcept {
   (m.setZero(), ...);
@@ -256,6 +274,30 @@ const DualModel<Traits, 2 * Traits::kDof>& rates_source(const DerivativeWorkspac
 
 namespace detail {
 
+template <class Traits>
+Status source_status(const typename Traits::Model&) noexcept { return Status::Ok; }
+template <class Traits>
+Status source_status(const DerivativeWorkspace<Traits>& w) noexcept { return w.status(); }
+
+// dtau/dq and dtau/dqd at q, configured as cfg: the family's closed form when its traits have
+// one (efforts_jacobians), else the dual pass lifted or seeded from cfg. A workspace whose cast
+// failed is refused on both routes.
+template <class Traits, class Source>
+Status configured_efforts_jacobians(const Source& src, const JointVectorOf<Traits>& q, const JointVectorOf<Traits>& qd,
+                                    const JointVectorOf<Traits>& qdd, const typename Traits::Options& opt,
+                                    const typename Traits::Configuration& cfg, JointMatrix<Traits>& dq,
+                                    JointMatrix<Traits>& dqd) noexcept {
+  if constexpr (has_efforts_jacobians<Traits>::value) {
+    (void)q;
+    Status st = source_status<Traits>(src);
+    if (ok(st)) st = Traits::efforts_jacobians(plain_model<Traits>(src), cfg, qd, qdd, opt, dq, dqd);
+    if (!ok(st)) zero_all(dq, dqd);
+    return st;
+  } else {
+    return efforts_jacobians<Traits>(rates_source<Traits>(src), q, qd, qdd, opt, dq, dqd, &cfg);
+  }
+}
+
 template <class Traits, class Source>
 Status inverse_dynamics_joint_derivatives_from(const Source& src, const JointVectorOf<Traits>& q,
                                                const JointVectorOf<Traits>& qd, const JointVectorOf<Traits>& qdd,
@@ -265,7 +307,7 @@ Status inverse_dynamics_joint_derivatives_from(const Source& src, const JointVec
   // The plain configuration first: M is formed at it, and it seeds the dual pass.
   typename Traits::Configuration cfg;
   if (ok(st)) st = configure_checked<Traits>(plain_model<Traits>(src), q, cfg, opt);
-  if (ok(st)) st = efforts_jacobians<Traits>(rates_source<Traits>(src), q, qd, qdd, opt, dtau_dq, dtau_dqd, &cfg);
+  if (ok(st)) st = configured_efforts_jacobians<Traits>(src, q, qd, qdd, opt, cfg, dtau_dq, dtau_dqd);
   if (ok(st)) st = configured_mass_matrix<Traits>(plain_model<Traits>(src), cfg, opt, dtau_dqdd);
   if (ok(st) && !finite_all(dtau_dq, dtau_dqd, dtau_dqdd)) st = Status::NonFiniteInput;
   if (!ok(st)) zero_all(dtau_dq, dtau_dqd, dtau_dqdd);
@@ -283,7 +325,7 @@ Status forward_dynamics_derivatives_from(const Source& src, const JointVectorOf<
   detail::SmallCholesky<typename Traits::Scalar, Traits::kDof> llt;
   typename Traits::Configuration cfg;
   Status st = forward_dynamics_factored<Traits>(plain_model<Traits>(src), q, qd, tau, opt, qdd, M, llt, cfg);
-  if (ok(st)) st = efforts_jacobians<Traits>(rates_source<Traits>(src), q, qd, qdd, opt, dqdd_dq, dqdd_dqd, &cfg);
+  if (ok(st)) st = configured_efforts_jacobians<Traits>(src, q, qd, qdd, opt, cfg, dqdd_dq, dqdd_dqd);
   if (ok(st)) {
     // Column by column, as forward_dynamics solves (core/linear_solve.hpp, SmallCholesky).
     using Column = JointVectorOf<Traits>;
@@ -406,8 +448,20 @@ Status coriolis_matrix_from(const Source& src, const JointVectorOf<Traits>& q, c
                             JointMatrix<Traits>& C, const typename Traits::Options& opt) noexcept {
   constexpr int n = Traits::kDof;
   using S = typename Traits::Scalar;
-  JointMatrix<Traits> dM[n];
   Status st = all_finite(qd) ? Status::Ok : Status::NonFiniteInput;
+  if constexpr (has_efforts_jacobians<Traits>::value) {
+    // C = 1/2 dh/dqd: the velocity part of h_i is qd^T Gamma_i qd with Gamma_ijk symmetric in j, k,
+    // so dh_i/dqd_j = 2 sum_k Gamma_ijk qd_k = 2 C_ij (the family's closed-form Jacobians).
+    typename Traits::Configuration cfg;
+    JointMatrix<Traits> dq;
+    if (ok(st)) st = source_status<Traits>(src);
+    if (ok(st)) st = configure_checked<Traits>(plain_model<Traits>(src), q, cfg, opt);
+    if (ok(st)) st = Traits::efforts_jacobians(plain_model<Traits>(src), cfg, qd, JointVectorOf<Traits>::Zero(), opt, dq, C);
+    if (!ok(st)) { C.setZero(); return st; }
+    C /= S(2);
+    return finite_or_zero(C);
+  }
+  JointMatrix<Traits> dM[n];
   if (ok(st)) st = pardyn::mass_matrix_derivatives<Traits>(src, q, dM, opt);
   if (!ok(st)) { C.setZero(); return st; }
   // C_ij = 1/2 sum_k (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) qd_k, term by term.

@@ -64,6 +64,11 @@ struct ScalarRebind<delta::DeltaTraits<S>, T> {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) pose.rods_inv(r, c).v = X(r, c);
     for (int k = 0; k < N; ++k) {
+      if (dtheta.col(k).isZero(S(0))) {  // eps_k not in theta (the rates' infinitesimals): dN = 0
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) pose.rods_inv(r, c).d[k] = S(0);
+        continue;
+      }
       Mat3<S> dN;
       for (int i = 0; i < 3; ++i) dN.col(i) = drod[i].col(k);
       const Mat3<S> dX = -(X * dN * X);

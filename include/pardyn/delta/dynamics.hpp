@@ -5,6 +5,7 @@
 #include "pardyn/delta/energy.hpp"
 #include "pardyn/delta/joint_space.hpp"
 #include "pardyn/delta/lagrange.hpp"
+#include "pardyn/delta/lagrange_jacobians.hpp"
 #include "pardyn/delta/newton_euler.hpp"
 #include "pardyn/delta/virtual_work.hpp"
 
@@ -92,6 +93,16 @@ struct DeltaTraits {
   // every method), used by gravity_torques and the planner's c(s) (docs/timing.md).
   static Status gravity(const Model& m, const Configuration& pose, const Options& opt, JointVector& g) noexcept {
     lagrange_gravity(m, pose, opt.forearm, g);
+    return Status::Ok;  // overflow is caught by the generic layer's finite check
+  }
+
+  // Optional part of the contract: d tau / d theta and d tau / d thetad at a configured pose in
+  // closed form (lagrange_jacobians, for every method), used by the derivative kernels
+  // (core/derivatives.hpp) instead of a DualVec<S, 6> pass through configure and efforts.
+  static Status efforts_jacobians(const Model& m, const Configuration& pose, const JointVector& thetad,
+                                  const JointVector& thetadd, const Options& opt, Mat3<S>& dtau_dtheta,
+                                  Mat3<S>& dtau_dthetad) noexcept {
+    lagrange_jacobians(m, pose, thetad, thetadd, opt.forearm, dtau_dtheta, dtau_dthetad);
     return Status::Ok;  // overflow is caught by the generic layer's finite check
   }
 

@@ -59,13 +59,14 @@ TEST(Derivatives, DeltaJointSpaceEveryForearmModelAndMethod) {
   report_derivatives("delta joint space", count, fd, exact);
 }
 
-// The lifted dual pose (ScalarRebind<DeltaTraits>::lift: closed-form first-order derivatives of
-// the configuration, formed in the plain scalar) against the dual pass through the forward
-// kinematics and factorize in DualVec: two exact routes, 1e-12.
-TEST(Derivatives, DeltaLiftedPoseIsTheDualConfigure) {
+// Three exact routes to dtau/dtheta and dtau/dthetad, 1e-12 apart: the closed form
+// (DeltaTraits::efforts_jacobians, lagrange_jacobians.hpp: what the kernels use), the dual pass on
+// the lifted pose (ScalarRebind<DeltaTraits>::lift: closed-form first-order derivatives of the
+// configuration), and the dual pass through the forward kinematics and factorize in DualVec.
+TEST(Derivatives, DeltaClosedFormAndLiftedJacobiansAreTheDualRoutes) {
   using Traits = delta::DeltaTraits<double>;
   const int n = pardyn_test::sample_count(400);
-  double worst = 0.0;
+  double closed = 0.0, lifted = 0.0, christoffel = 0.0;
   for (const auto& m : {delta::DeltaModel<double>(), loaded_delta()}) {
     pardyn_test::DeltaSampler sampler(m, 43);
     for (int k = 0; k < n; ++k) {
@@ -76,14 +77,31 @@ TEST(Derivatives, DeltaLiftedPoseIsTheDualConfigure) {
       const Vec3d th = sampler.joints(), thd = sampler.vector(2.0), thdd = sampler.vector(20.0);
       Traits::Configuration cfg;
       ASSERT_EQ(configure_checked<Traits>(m, th, cfg, o), Status::Ok);
-      Mat3d lq, lqd, cq, cqd;
+      Mat3d fq, fqd, lq, lqd, cq, cqd;
+      ASSERT_EQ(Traits::efforts_jacobians(m, cfg, thd, thdd, o, fq, fqd), Status::Ok);
       ASSERT_EQ(pardyn::detail::efforts_jacobians<Traits>(m, th, thd, thdd, o, lq, lqd, &cfg), Status::Ok);
       ASSERT_EQ(pardyn::detail::efforts_jacobians<Traits>(m, th, thd, thdd, o, cq, cqd, nullptr), Status::Ok);
-      worst = std::max({worst, rel_diff(lq, cq), rel_diff(lqd, cqd)});
+      closed = std::max({closed, rel_diff(fq, cq), rel_diff(fqd, cqd)});
+      lifted = std::max({lifted, rel_diff(lq, cq), rel_diff(lqd, cqd)});
+      // coriolis_matrix (1/2 dh/dqd from the closed form) against the Christoffel symbols of the
+      // dual dM/dq.
+      Mat3d dM[3], C, Cs;
+      ASSERT_EQ(mass_matrix_derivatives<Traits>(m, th, dM, o), Status::Ok);
+      ASSERT_EQ(coriolis_matrix<Traits>(m, th, thd, C, o), Status::Ok);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          Cs(i, j) = 0.0;
+          for (int l = 0; l < 3; ++l) Cs(i, j) += 0.5 * (dM[l](i, j) + dM[j](i, l) - dM[i](j, l)) * thd(l);
+        }
+      christoffel = std::max(christoffel, rel_diff(C, Cs));
     }
   }
-  std::printf("[delta lifted pose] %d states: worst against the dual configure %.2e\n", 2 * n, worst);
-  EXPECT_LT(worst, 1e-12);
+  std::printf("[delta efforts jacobians] %d states: worst against the dual configure: closed form %.2e, lifted %.2e; "
+              "C = 1/2 dh/dqd against the Christoffel symbols %.2e\n",
+              2 * n, closed, lifted, christoffel);
+  EXPECT_LT(closed, 1e-12);
+  EXPECT_LT(christoffel, 1e-12);
+  EXPECT_LT(lifted, 1e-12);
 }
 
 TEST(Derivatives, DeltaFromPlatformStateMatchesDifferencesAndTheJointRoute) {
