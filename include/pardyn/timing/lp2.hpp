@@ -56,12 +56,12 @@ struct RowSet {
 template <class S, int Max>
 using RawRows = RowSet<S, Max, false>;
 
-// A row's bound g - k x below its own rounding at x: its two terms cancel there, and its sign
-// says nothing (timing_fuzz, session 11, seed 19; used by the forward pass).
+// A row's bound u = g - k x (computed by the caller) below its own rounding: its two terms
+// cancel there, and its sign says nothing (timing_fuzz, session 11, seed 19; the forward pass).
 template <class S>
-inline bool bound_is_swamped(S g, S k, S x, S tol) noexcept {
+inline bool bound_is_swamped(S bound, S g, S kx, S tol) noexcept {
   using std::abs;
-  return abs(g - k * x) <= tol * (abs(g) + abs(k * x));
+  return abs(bound) <= tol * (abs(g) + abs(kx));
 }
 
 template <class S>

@@ -382,7 +382,7 @@ class TimeOptimal {
     const detail::URange<S> ur = detail::u_range(rs, x);
     if (ur.hi < ur.lo && ur.jhi >= 0) {
       const detail::Row<S>& r = rs.r[ur.jhi];
-      if (detail::bound_is_swamped(r.g, r.k, x, tol)) return ur.lo;
+      if (detail::bound_is_swamped(ur.hi, r.g, r.k * x, tol)) return ur.lo;
     }
     return ur.hi;
   }
@@ -430,7 +430,7 @@ class TimeOptimal {
         }
         // A bound below its own rounding (its terms cancel at x) may lie below L(x): take the
         // interval's rows (greedy_u).
-        if (jmin >= 0 && detail::bound_is_swamped(cg_[i][jmin], ck_[i][jmin], x, tol)) all_rows = true;
+        if (jmin >= 0 && detail::bound_is_swamped(uhi, cg_[i][jmin], ck_[i][jmin] * x, tol)) all_rows = true;
       }
       if (all_rows) {
         build_rows(i, voltage, rs);
