@@ -140,6 +140,30 @@ S id_joint_derivatives_ws(const DerivativeStates<S>& s, int k) {
                                                                  F::qdd(s, k), a, b, c, F::options(s, k));
   return a(0, 1) + b(2, 0) + c(1, 1);
 }
+// The Delta's efforts Jacobians at a configured pose (configure included in both): the closed
+// form the kernels use (DeltaTraits::efforts_jacobians) and the DualVec<S, 6> pass on the
+// lifted pose it replaced (the fallback, the tests' oracle); "delta/configure" alone.
+template <class S>
+S delta_configure(const DerivativeStates<S>& s, int k) {
+  using T = pardyn::delta::DeltaTraits<S>;
+  typename T::Configuration cfg;
+  pardyn::configure_checked<T>(s.delta.model, s.delta.th[k], cfg, typename T::Options{});
+  return cfg.p(0) + cfg.rods_inv(1, 2);
+}
+template <class S, bool Dual>
+S delta_efforts_jacobians(const DerivativeStates<S>& s, int k) {
+  using T = pardyn::delta::DeltaTraits<S>;
+  const typename T::Options opt{};
+  typename T::Configuration cfg;
+  Mat3<S> a, b;
+  pardyn::configure_checked<T>(s.delta.model, s.delta.th[k], cfg, opt);
+  if constexpr (Dual)
+    pardyn::detail::efforts_jacobians<T>(s.delta_ws.rates(), s.delta.th[k], s.delta.thd[k], s.delta.thdd[k], opt, a,
+                                         b, &cfg);
+  else
+    T::efforts_jacobians(s.delta.model, cfg, s.delta.thd[k], s.delta.thdd[k], opt, a, b);
+  return a(0, 1) + b(2, 0);
+}
 template <class F, class S>
 S fd_derivatives_ws(const DerivativeStates<S>& s, int k) {
   Mat3<S> a, b, c;
@@ -273,6 +297,9 @@ const Kernel<S>* kernels(int& count) {
       {"delta/step_rk4", step<D, S, kRK4>},
       {"delta/transition_rk4", transition<D, S, kRK4>},
       {"delta/transition_rk4_ws", transition_ws<D, S, kRK4>},
+      {"delta/configure", delta_configure<S>},
+      {"delta/efforts_jacobians", delta_efforts_jacobians<S, false>},
+      {"delta/efforts_jacobians_dual", delta_efforts_jacobians<S, true>},
       {"delta/model_cast_dual6", delta_model_cast<S, 6>},
       {"delta/model_cast_dual9", delta_model_cast<S, 9>},
       {"rps3/id", rps3_id<S>},

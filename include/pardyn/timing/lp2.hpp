@@ -56,12 +56,17 @@ struct RowSet {
 template <class S, int Max>
 using RawRows = RowSet<S, Max, false>;
 
-// A row's bound u = g - k x (computed by the caller) below its own rounding: its two terms
-// cancel there, and its sign says nothing (timing_fuzz, session 11, seed 19; the forward pass).
+// A row's bound u = g - k x (computed by the caller) whose rounding, tol (|g| + |k x|), is more
+// than 2^-12 of it: its terms nearly cancel at x. The LP (extreme_x) takes x for feasible to the
+// rounding of its two active rows, so such an upper bound may lie below the lower bound L(x) by
+// a visible fraction of u; the forward pass then shares the gap (greedy_u in topp.hpp).
+// timing_fuzz: session 11, seed 19 (a swamped voltage row, terms 3e-12, bound -2e-19); session
+// 12, seed 22 (a float Carpal torque row with terms 6.6e4 and a bound of -36.66, 0.0024 below a
+// well-conditioned torque row's L: the plan broke tau_hi by 2.3 %).
 template <class S>
-inline bool bound_is_swamped(S bound, S g, S kx, S tol) noexcept {
+inline bool bound_is_ill_conditioned(S bound, S g, S kx, S tol) noexcept {
   using std::abs;
-  return abs(bound) <= tol * (abs(g) + abs(kx));
+  return abs(bound) <= S(4096) * tol * (abs(g) + abs(kx));
 }
 
 template <class S>

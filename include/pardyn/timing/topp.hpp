@@ -372,17 +372,22 @@ class TimeOptimal {
     cn_[i] = n;
   }
 
-  // The forward pass's u at x: U(x), or L(x) where U(x) < L(x) and U's row is below its own
-  // rounding at x. The LP took x for feasible to the rounding of the rows' terms; a row whose
-  // terms are far larger than its bound then gave a u below every lower bound (timing_fuzz,
-  // session 11, seed 19: a float Carpal plan's linearized voltage row, terms 3e-12, bound
-  // -2e-19 from cancellation, under a torque row's -7.5e-34; the plan stopped at mid-path and
-  // broke tau_lo by 25 %). L(x) holds then, and the swamped row within its rounding.
-  static S greedy_u(const Rows& rs, S x, S tol) noexcept {
+  // The forward pass's u at x: U(x), unless U(x) < L(x). The LP took x for feasible to the
+  // rounding of its two active rows, tol (|g| + |k x|) each (extreme_x), so such a gap is their
+  // rounding: u shares it between them in proportion to it, and each row holds within its own
+  // rounding (a well-conditioned row exactly, to its rounding). u = U(x) broke the other row by
+  // the whole gap: timing_fuzz, session 11, seed 19 (a float Carpal plan's swamped voltage row,
+  // terms 3e-12 and bound -2e-19, under a torque row's -7.5e-34: the plan stopped at mid-path and
+  // broke tau_lo by 25 %); session 12, seed 22 (a float Carpal torque row of terms 6.6e4 and bound
+  // -36.656, 0.0024 below a torque row of terms 37: tau_hi broken by 2.3 % at the next point).
+  static S greedy_u(const Rows& rs, S x) noexcept {
+    using std::abs;
     const detail::URange<S> ur = detail::u_range(rs, x);
-    if (ur.hi < ur.lo && ur.jhi >= 0) {
-      const detail::Row<S>& r = rs.r[ur.jhi];
-      if (detail::bound_is_swamped(ur.hi, r.g, r.k * x, tol)) return ur.lo;
+    if (ur.hi < ur.lo && ur.jhi >= 0 && ur.jlo >= 0) {
+      const detail::Row<S>& h = rs.r[ur.jhi];
+      const detail::Row<S>& l = rs.r[ur.jlo];
+      const S sh = abs(h.g) + abs(h.k * x), sl = abs(l.g) + abs(l.k * x);
+      if (sh + sl > S(0)) return ur.hi + (ur.lo - ur.hi) * (sh / (sh + sl));
     }
     return ur.hi;
   }
@@ -428,14 +433,14 @@ class TimeOptimal {
           const S v = cg_[i][j] - ck_[i][j] * x;
           if (v < uhi) { uhi = v; jmin = j; }
         }
-        // A bound below its own rounding (its terms cancel at x) may lie below L(x): take the
-        // interval's rows (greedy_u).
-        if (jmin >= 0 && detail::bound_is_swamped(uhi, cg_[i][jmin], ck_[i][jmin] * x, tol)) all_rows = true;
+        // A bound whose terms nearly cancel at x may lie below L(x) by a visible part of u: take
+        // the interval's rows (greedy_u).
+        if (jmin >= 0 && detail::bound_is_ill_conditioned(uhi, cg_[i][jmin], ck_[i][jmin] * x, tol)) all_rows = true;
       }
       if (all_rows) {
         build_rows(i, voltage, rs);
         add_reach(i, rs);
-        uhi = greedy_u(rs, x, tol);
+        uhi = greedy_u(rs, x);
       }
       S xn = x + d2 * uhi;
       if (xn > xmax_[i + 1]) xn = xmax_[i + 1];

@@ -987,3 +987,49 @@ TEST(FuzzRegression, SimilarRobotsHaveTheSameTorques) {
   similar::check_family("3-RPS", 4, similar::rps3_bias<double>, similar::rps3_bias<float>, 1e-3, 1e15);
   similar::check_family("Carpal Wrist", 2, similar::carpal_bias<double>, similar::carpal_bias<float>, 1e-4, 1e15);
 }
+
+// timing_fuzz (session 12, seed 22, 992 s; the kernels of session 11): a float Carpal Wrist
+// joint path of ordinary torques (limits +-40 N m, no motors). At grid point 5 the backward LP
+// took x = 3116.67 for feasible with its two active rows 0.0024 apart in u: an upper torque row
+// (actuator 2) whose terms of 6.6e4 cancel to a bound of -36.656, and a lower one (actuator 0,
+// terms 37) at -36.654 - within the rounding of the first (extreme_x accepts phi >= -tol
+// (terms)). The forward pass took u = U(x) = -36.656 and the torque of actuator 0 at grid point
+// 6 was 40.92 N m against tau_hi = 40. The forward pass now shares such a gap between the two
+// rows in proportion to their rounding (TimeOptimal::greedy_u), reached from its cached bounds
+// when the upper one is ill-conditioned (detail::bound_is_ill_conditioned).
+TEST(FuzzRegression, TimingIllConditionedUpperBoundSharesTheGap) {
+  using Tr = carpal::CarpalTraits<float>;
+  const carpal::CarpalModel<float> m;
+  const float pts[15] = {0x1p+9f,        0x1p+1f,        0x1p+1f,        0x1.0a3d7p+1f,  0x1p+1f,
+                         0x1.eb851ep+0f, 0x1.147ae2p+1f, 0x1p+1f,        0x1.d70a3ep+0f, 0x1.1eb852p+1f,
+                         0x1p+1f,        0x1.d28f5cp+0f, 0x1.28f5c2p-1f, 0x1.fdfffep+2f, 0x1.ae5a7ap+0f};
+  timing::CubicPath<float, 3, 8> path;
+  ASSERT_EQ(path.fit(pts, 5, 0), timing::Status::Ok);
+  static timing::TimeOptimal<Tr, 16> planner;
+  const auto lim = timing::Limits<float, 3, 3>::symmetric(Vec3<float>::Constant(40.0f));
+  timing::Options<float> opt;
+  opt.grid = 12;
+  opt.subdivisions = 2;
+  opt.voltage_passes = 2;
+  carpal::DynamicsOptions<float> dyn;
+  dyn.method = carpal::Method::VirtualWork;
+  const timing::Report<float> r = planner.plan_joint(m, path, lim, opt, dyn);
+  ASSERT_EQ(r.status, timing::Status::Ok);
+  double worst = 0.0;
+  for (int i = 0; i <= planner.grid(); ++i) {
+    const auto& pt = planner.point(i * opt.subdivisions);
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 && i == planner.grid()) || (side == 1 && i == 0)) continue;
+      const double u = planner.sdd(side == 0 ? i : i - 1), x = planner.x(i);
+      for (int k = 0; k < 3; ++k) {
+        const double A = double(pt.a(k)), B = double(pt.b(k)), C = double(pt.c(k));
+        const double tau = A * u + B * x + C;
+        const double size = std::abs(A * u) + std::abs(B * x) + std::abs(C);
+        worst = std::max(worst, (std::abs(tau) - 40.0) / (size + 40.0));
+        EXPECT_LE(std::abs(tau), 40.0 + 1e-4 * (size + 40)) << i << " " << k;  // 40.92 at point 6 before
+      }
+    }
+  }
+  std::printf("[seed 22 plan] %d grid points, duration %.6g s, worst torque excess %.2e of its terms\n",
+              planner.grid(), double(planner.duration()), worst);
+}
