@@ -37,6 +37,15 @@ delta::DeltaModel<double> loaded_delta() {
   return m;
 }
 
+// Sample k's forearm model and method: every pair in turn.
+delta::DynamicsOptions<double> every_model_and_method(int k) {
+  delta::DynamicsOptions<double> o;
+  o.forearm = k % 3 == 0 ? delta::ForearmModel<double>::complete()
+              : k % 3 == 1 ? delta::ForearmModel<double>::model_A() : delta::ForearmModel<double>::simplified(0.3);
+  o.method = static_cast<delta::Method>((k / 3) % 3);
+  return o;
+}
+
 }  // namespace
 
 TEST(Derivatives, DeltaJointSpaceEveryForearmModelAndMethod) {
@@ -47,10 +56,7 @@ TEST(Derivatives, DeltaJointSpaceEveryForearmModelAndMethod) {
   for (const auto& m : {delta::DeltaModel<double>(), loaded_delta()}) {
     pardyn_test::DeltaSampler sampler(m, 41);
     for (int k = 0; k < n; ++k) {
-      delta::DynamicsOptions<double> o;
-      o.forearm = k % 3 == 0 ? delta::ForearmModel<double>::complete()
-                  : k % 3 == 1 ? delta::ForearmModel<double>::model_A() : delta::ForearmModel<double>::simplified(0.3);
-      o.method = static_cast<delta::Method>((k / 3) % 3);
+      const delta::DynamicsOptions<double> o = every_model_and_method(k);
       const Vec3d th = sampler.joints(), thd = sampler.vector(2.0), thdd = sampler.vector(20.0);
       pardyn_test::check_joint_derivatives<Traits>(m, th, thd, thdd, o, fd, exact);
       ++count;
@@ -70,10 +76,7 @@ TEST(Derivatives, DeltaClosedFormAndLiftedJacobiansAreTheDualRoutes) {
   for (const auto& m : {delta::DeltaModel<double>(), loaded_delta()}) {
     pardyn_test::DeltaSampler sampler(m, 43);
     for (int k = 0; k < n; ++k) {
-      delta::DynamicsOptions<double> o;
-      o.forearm = k % 3 == 0 ? delta::ForearmModel<double>::complete()
-                  : k % 3 == 1 ? delta::ForearmModel<double>::model_A() : delta::ForearmModel<double>::simplified(0.3);
-      o.method = static_cast<delta::Method>((k / 3) % 3);
+      const delta::DynamicsOptions<double> o = every_model_and_method(k);
       const Vec3d th = sampler.joints(), thd = sampler.vector(2.0), thdd = sampler.vector(20.0);
       Traits::Configuration cfg;
       ASSERT_EQ(configure_checked<Traits>(m, th, cfg, o), Status::Ok);
