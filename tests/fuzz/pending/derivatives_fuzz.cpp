@@ -121,7 +121,11 @@ void run(Reader& in, std::uint8_t flags) {
     const double qd_max = amax(qd);
     const double rounding = amax(M) * qd_max * (qd_max / std::max(amax(q), Fam::q_scale(m)));
     const double scale = 3 * amax(C) * qd_max + amax(h) + amax(g) + (std::isnan(rounding) ? 0.0 : rounding);
-    PARDYN_FUZZ_CHECK((Cqd - hg).cwiseAbs().maxCoeff() <= 100 * cross * scale, "C qd = h - g");
+    // Plus a few subnormal spacings: h - g is formed in S, where velocity terms below them
+    // underflow to 0 (campaign session 12, seed 18: a float Carpal Wrist at qd = 1.3e-38 rad/s,
+    // C qd = 1.2e-78 in double against h - g = 0).
+    const double dmin = 4 * double(std::numeric_limits<S>::denorm_min());
+    PARDYN_FUZZ_CHECK((Cqd - hg).cwiseAbs().maxCoeff() <= 100 * cross * scale + dmin, "C qd = h - g");
   }
 
   if (what & 1) {  // dM/dq_k and the kinetic energy
