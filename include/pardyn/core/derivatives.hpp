@@ -454,9 +454,9 @@ Status coriolis_matrix_from(const Source& src, const JointVectorOf<Traits>& q, c
     // so dh_i/dqd_j = 2 sum_k Gamma_ijk qd_k = 2 C_ij (the family's closed-form Jacobians).
     typename Traits::Configuration cfg;
     JointMatrix<Traits> dq;
-    if (ok(st)) st = source_status<Traits>(src);
+    if (ok(st)) st = source_status<Traits>(src);  // a failed workspace first, as the dual route
     if (ok(st)) st = configure_checked<Traits>(plain_model<Traits>(src), q, cfg, opt);
-    if (ok(st)) st = Traits::efforts_jacobians(plain_model<Traits>(src), cfg, qd, JointVectorOf<Traits>::Zero(), opt, dq, C);
+    if (ok(st)) st = configured_efforts_jacobians<Traits>(src, q, qd, JointVectorOf<Traits>::Zero(), opt, cfg, dq, C);
     if (!ok(st)) { C.setZero(); return st; }
     C /= S(2);
     return finite_or_zero(C);

@@ -35,10 +35,12 @@ void lagrange_jacobians(const DeltaModel<S>& m, const DeltaPose<S>& pose, const 
   // The pose's derivatives: dn_i = J - t_i e_i^T, dd_i = t_i^T J - (|t_i|^2 + n_i . a_i) e_i^T with
   // a_i = E_i - A_i; dt_i = -a_i e_i^T, da_i = t_i e_i^T.
   Row dd[3];
+  S na[3];  // n_i . a_i
   for (int i = 0; i < 3; ++i) {
     const LegPose<S>& leg = pose.legs[i];
+    na[i] = leg.rod.dot(leg.arm);
     dd[i] = leg.tangent.transpose() * J;
-    dd[i](i) -= leg.tangent.squaredNorm() + leg.rod.dot(leg.arm);
+    dd[i](i) -= leg.tangent.squaredNorm() + na[i];
   }
   // x^T dn_i for every leg at once: row i of x^T J, less (x . t_i) in column i.
   const auto minus_x_dn = [&](const Vec3<S>& x, Mat3<S>& rows) noexcept {
@@ -67,17 +69,16 @@ void lagrange_jacobians(const DeltaModel<S>& m, const DeltaPose<S>& pose, const 
     const LegPose<S>& leg = pose.legs[i];
     const S w2 = thetad(i) * thetad(i);
     const Vec3<S> w = pd - leg.tangent * thetad(i);
-    const S na = leg.rod.dot(leg.arm);
-    ra(i) = leg.lever * thetadd(i) - (w.squaredNorm() + w2 * na);
-    // dw = dpd - dt_i thetad_i - t_i e_i^T (thetad part); d(n . a) = a^T J + (n . t - a . t) e_i^T.
+    ra(i) = leg.lever * thetadd(i) - (w.squaredNorm() + w2 * na[i]);
+    // dw = dpd - dt_i thetad_i - t_i e_i^T (thetad part); d(n . a) = a^T J + (d_i - a . t) e_i^T.
     Row wdwA = w.transpose() * dpdA, wdwR = w.transpose() * J;
     wdwA(i) += w.dot(leg.arm) * thetad(i);
     wdwR(i) -= w.dot(leg.tangent);
     Row dna = leg.arm.transpose() * J;
-    dna(i) += leg.rod.dot(leg.tangent) - leg.arm.dot(leg.tangent);
+    dna(i) += leg.lever - leg.arm.dot(leg.tangent);
     eaA.row(i) = dd[i] * thetadd(i) - (S(2) * wdwA + w2 * dna);
     eaR.row(i) = -S(2) * wdwR;
-    eaR(i, i) -= S(2) * thetad(i) * na;
+    eaR(i, i) -= S(2) * thetad(i) * na[i];
   }
   const Vec3<S> pdd = X.transpose() * ra;
   minus_x_dn(pdd, eaA);
@@ -87,7 +88,7 @@ void lagrange_jacobians(const DeltaModel<S>& m, const DeltaPose<S>& pose, const 
   Vec3<S> Ep = c.platform_inertia * pdd - c.platform_weight * g;
   Mat3<S> dEpA = c.platform_inertia * dpddA, dEpR = c.platform_inertia * dpddR;
   const Vec3<S> load = c.cEP * pdd - c.leg_weight * g;
-  Mat3<S> dEthA = J, dEthR;  // J: a placeholder, every row is set below
+  Mat3<S> dEthA, dEthR;
   for (int i = 0; i < 3; ++i) {
     const LegPose<S>& leg = pose.legs[i];
     const S w2 = thetad(i) * thetad(i);
